@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# One fluid rank of the MPMD job: exec the solver with its output in a log of
+# its own (log.scourFoam.<world rank>). exec keeps the PID, so mpiexec sees the
+# solver itself die or end.
+#   run_fluid_rank.sh SOLVER FLUID_CASE_DIR RUN_DIR [-parallel]
+solver=$1; fluid=$2; run=$3; shift 3
+exec "$solver" -case "$fluid" "$@" > "$run/log.scourFoam.${OMPI_COMM_WORLD_RANK:-1}" 2>&1

@@ -1,0 +1,47 @@
+// Pressure of the volume-averaged fluid: eps U = eps HbyA - eps rAU eps grad p,
+// and div(eps_f phi) = -d(eps)/dt gives
+//   laplacian(eps_f (rAU eps)_f, p) = div(eps_f phiHbyA) + d(eps)/dt
+volScalarField rAU(1.0/UEqn.A());
+volScalarField rAUalpha("rAUalpha", rAU*alpha);
+surfaceScalarField rAUalphaf("rAUalphaf", fvc::interpolate(rAUalpha));
+
+volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+surfaceScalarField phiHbyA
+(
+    "phiHbyA",
+    fvc::flux(HbyA) + rAUalphaf*fvc::ddtCorr(U, phi)
+);
+
+// d(eps)/dt from the grains' motion; in a closed box its mean is removed so
+// that the all-Neumann pressure equation stays solvable when the kernel
+// clips grains at walls or the floor eps_min is hit.
+volScalarField dAlphadt(fvc::ddt(alpha));
+if (p.needReference())
+{
+    dAlphadt -= fvc::domainIntegrate(dAlphadt)/sum(mesh.V());
+}
+
+while (piso.correctNonOrthogonal())
+{
+    fvScalarMatrix pEqn
+    (
+        fvm::laplacian(alphaf*rAUalphaf, p)
+     ==
+        fvc::div(alphaf*phiHbyA) + dAlphadt
+    );
+
+    pEqn.setReference(pRefCell, pRefValue);
+
+    pEqn.solve(mesh.solver(p.select(piso.finalInnerIter())));
+
+    if (piso.finalNonOrthogonalIter())
+    {
+        alphaPhi = alphaf*phiHbyA - pEqn.flux();
+        phi = alphaPhi/alphaf;
+    }
+}
+
+#include "continuityErrs.H"
+
+U = HbyA - rAUalpha*fvc::grad(p);
+U.correctBoundaryConditions();

@@ -1,0 +1,99 @@
+/*---------------------------------------------------------------------------*\
+Application
+    scourFoam
+
+Description
+    Transient incompressible solver of the locally volume-averaged
+    Navier-Stokes equations (PISO, icoFoam-derived), two-way coupled with
+    YADE 2023.02a's FoamCoupling engine over MPI.
+
+    With eps the fluid fraction, U the interstitial velocity, p the kinematic
+    pressure (gravity's hydrostatic part removed) and f the particle source:
+
+        d(eps)/dt + div(eps U) = 0
+        d(eps U)/dt + div(eps U U) - div(eps nu grad U ...) = -eps grad p + f
+
+    f = -sum_i w_ic F_c,i/(rho_f V_c) is the reaction of the coupled forces
+    (drag, added mass) of the grains mapped to cell c with weights w_ic.
+    The grains receive F_i = F_drag + F_pressure (-V grad p rho_f) +
+    buoyancy (-rho_f V g) + added mass; YADE applies their weight.
+
+    Fields (SI):
+        U      interstitial fluid velocity    m/s
+        p      kinematic pressure             m2/s2
+        alpha  fluid fraction eps             1
+        fPart  explicit particle source       m/s2
+        Kimp   implicit drag coefficient      1/s   (semiImplicit drag)
+
+    Settings: constant/couplingProperties (written by `scour run`).
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pisoControl.H"
+#include "particleCoupling.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Volume-averaged PISO solver coupled to YADE's FoamCoupling engine."
+    );
+
+    #include "postProcess.H"
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pisoControl piso(mesh);
+
+    #include "createFields.H"
+    #include "createCoupling.H"
+    #include "initContinuityErrs.H"
+
+    Info<< "\nStarting time loop\n" << endl;
+
+    // Coupled: YADE's terminate signal ends the loop, not endTime.
+    while (coupling.enabled() || runTime.loop())
+    {
+        if (coupling.enabled())
+        {
+            ++runTime;
+        }
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // Receive grains, map them to cells, return forces, build sources
+        #include "couplingExchange.H"
+        if (!running) break;
+
+        #include "CourantNo.H"
+
+        // Momentum predictor
+        #include "UEqn.H"
+
+        // PISO pressure-velocity corrector
+        while (piso.correct())
+        {
+            #include "pEqn.H"
+        }
+
+        // Fluid acceleration DU/Dt for the added-mass force
+        #include "updateDUDt.H"
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    #include "finishRun.H"
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

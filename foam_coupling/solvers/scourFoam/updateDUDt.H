@@ -1,0 +1,5 @@
+// DU/Dt = dU/dt + (U.grad)U, sampled at the grains for the added-mass force
+if (coupling.needDUDt())
+{
+    DUDt = fvc::ddt(U) + fvc::div(phi, U) - fvc::div(phi)*U;
+}

@@ -1,0 +1,733 @@
+/*---------------------------------------------------------------------------*\
+    Stages of one YADE <-> OpenFOAM exchange; see particleCoupling.H.
+\*---------------------------------------------------------------------------*/
+
+#include "particleCoupling.H"
+#include "interpolationCellPoint.H"
+#include "treeBoundBox.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
+#include "mathematicalConstants.H"
+#include "uniformDimensionedFields.H"
+
+namespace Foam
+{
+namespace yade
+{
+
+using constant::mathematical::pi;
+
+// * * * * * * * * * * * * * * * * Helpers  * * * * * * * * * * * * * * * * //
+
+void particleCoupling::sumOverRanks(scalarList& l)
+{
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(l, plusEqOp<scalar>());
+        Pstream::listCombineScatter(l);
+    }
+}
+
+
+void particleCoupling::sumOverRanks(vectorList& l)
+{
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(l, plusEqOp<vector>());
+        Pstream::listCombineScatter(l);
+    }
+}
+
+
+//- The index of dict's word entry key in names, or a FatalIOError listing them
+static label selectByName
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& names
+)
+{
+    const word name(dict.get<word>(key));
+    const label k = names.find(name);
+    if (k < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " " << name << " is not known; valid: " << names
+            << exit(FatalIOError);
+    }
+    return k;
+}
+
+
+static scalar boundedEntry
+(
+    const dictionary& dict,
+    const word& key,
+    scalar lo,
+    scalar hi,
+    bool openLo,
+    bool openHi
+)
+{
+    const scalar v = dict.get<scalar>(key);
+    if ((openLo ? v <= lo : v < lo) || (openHi ? v >= hi : v > hi))
+    {
+        FatalIOErrorInFunction(dict)
+            << key << " = " << v << " is outside the allowed range "
+            << (openLo ? "(" : "[") << lo << ", " << hi << (openHi ? ")" : "]")
+            << exit(FatalIOError);
+    }
+    return v;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor  * * * * * * * * * * * * * * //
+
+particleCoupling::particleCoupling
+(
+    const fvMesh& mesh,
+    const volVectorField& U,
+    const volScalarField& p,
+    volScalarField& alpha,
+    volVectorField& fPart,
+    volScalarField& Kimp,
+    volVectorField& KUp,
+    const volVectorField& DUDt
+)
+:
+    mesh_(mesh),
+    U_(U),
+    p_(p),
+    alpha_(alpha),
+    fPart_(fPart),
+    Kimp_(Kimp),
+    KUp_(KUp),
+    DUDt_(DUDt),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    enabled_(dict_.get<bool>("enabled")),
+    rhoF_(0),
+    nu_("nu", dimViscosity, 0),
+    g_(Zero),
+    mapping_(mapping::centroid),
+    sampling_(sampling::cellPoint),
+    sigmaOverCell_(1),
+    sigmaOverDiameter_(0),
+    epsMin_(0.3),
+    Cm_(0),
+    pressureForce_(true),
+    undisturbed_(false),
+    rotationalDrag_(true),
+    implicitDrag_(false),
+    checkBalance_(true),
+    nLost_(0),
+    nExchanges_(0),
+    dtWarned_(false),
+    maxBalanceError_(0)
+{
+    readSettings();
+    if (!enabled_)
+    {
+        Info<< "Coupling: off (fluid-only run, no YADE peer)" << nl << endl;
+        return;
+    }
+
+    const label nFluid = Pstream::parRun() ? Pstream::nProcs() : 1;
+    exchange_.reset
+    (
+        new yadeExchange
+        (
+            dict_.get<word>("terminateSignal") == "ten",
+            dict_.get<word>("forceExchange") == "gaussianSum",
+            nFluid
+        )
+    );
+
+    if (checkBalance_ && Pstream::master())
+    {
+        mkDir(mesh_.time().path()/"postProcessing");
+        balanceFile_.reset
+        (
+            new OFstream(mesh_.time().path()/"postProcessing"/"momentumBalance.dat")
+        );
+        balanceFile_()
+            << "# time_s n sumF_x sumF_y sumF_z sumSource_x sumSource_y"
+            << " sumSource_z relErr   (N; sumSource = integral of rho f dV)" << nl;
+        balanceFile_().precision(12);
+    }
+
+    Info<< "Coupling: YADE FoamCoupling, world rank " << exchange_->worldRank()
+        << ", " << nFluid << " fluid rank(s)" << nl << endl;
+}
+
+
+void particleCoupling::readSettings()
+{
+    const dictionary& d = dict_;
+    rhoF_ = boundedEntry(d, "rhoFluid", 0, GREAT, true, false);
+    nu_.value() = boundedEntry(d, "nu", 0, GREAT, true, false);
+    g_ = d.get<vector>("g");
+
+    if (!enabled_)
+    {
+        return;
+    }
+
+    const mapping mappings[] = {mapping::centroid, mapping::kernel};
+    mapping_ = mappings[selectByName(d, "voidFraction", {"centroid", "kernel"})];
+    const sampling samplings[] =
+        {sampling::cell, sampling::cellPoint, sampling::kernel};
+    sampling_ = samplings
+    [
+        selectByName(d, "velocitySampling", {"cell", "cellPoint", "kernel"})
+    ];
+    sigmaOverCell_ = boundedEntry(d, "kernelSigmaOverCell", 0.1, 10, false, false);
+    sigmaOverDiameter_ = boundedEntry(d, "kernelSigmaOverDiameter", 0, 10, false, false);
+    epsMin_ = boundedEntry(d, "epsMin", 0, 1, true, true);
+    Cm_ = boundedEntry(d, "addedMassCoefficient", 0, 2, false, false);
+    pressureForce_ = d.get<bool>("pressureForce");
+    undisturbed_ = d.get<bool>("undisturbedCorrection");
+    rotationalDrag_ = d.get<bool>("rotationalDrag");
+    checkBalance_ = d.get<bool>("checkMomentumBalance");
+    implicitDrag_ =
+        selectByName(d, "dragTreatment", {"explicit", "semiImplicit"}) == 1;
+    if (sampling_ == sampling::kernel && mapping_ != mapping::kernel)
+    {
+        FatalIOErrorInFunction(d)
+            << "velocitySampling kernel needs voidFraction kernel" << exit(FatalIOError);
+    }
+    if (undisturbed_ && sampling_ != sampling::kernel)
+    {
+        FatalIOErrorInFunction(d)
+            << "undisturbedCorrection needs velocitySampling kernel" << exit(FatalIOError);
+    }
+    drag_ = dragModel::New(d.get<word>("drag"), d);
+}
+
+
+// * * * * * * * * * * * * * * * * * Stages * * * * * * * * * * * * * * * * //
+
+void particleCoupling::locate()
+{
+    const label n = exchange_->size();
+    if (hint_.size() != n)
+    {
+        hint_.setSize(n, -1);
+    }
+    cellOf_.setSize(n);
+    boolList found(n, false);
+
+    const boundBox& bb = mesh_.bounds();
+    for (label i = 0; i < n; ++i)
+    {
+        const point x = exchange_->position(i);
+        label c = -1;
+        if (bb.contains(x))
+        {
+            const label h = hint_[i];
+            if (h >= 0 && h < mesh_.nCells() && mesh_.pointInCell(x, h))
+            {
+                c = h;
+            }
+            else
+            {
+                c = mesh_.findCell(x);
+            }
+        }
+        cellOf_[i] = c;
+        hint_[i] = c;
+        found[i] = (c >= 0);
+    }
+
+    exchange_->findOwners(found);
+
+    // Only the elected owner keeps the grain (a centre on a processor face
+    // is found twice; the higher rank wins, as YADE decides).
+    nLost_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!exchange_->ownedHere(i))
+        {
+            cellOf_[i] = -1;
+        }
+        if (exchange_->owner(i) < 0)
+        {
+            ++nLost_;
+        }
+    }
+}
+
+
+void particleCoupling::mapGrains()
+{
+    const label n = exchange_->size();
+    const scalarField& V = mesh_.V();
+    const vectorField& C = mesh_.C();
+
+    cells_.setSize(n);
+    weights_.setSize(n);
+    forAll(cells_, i)
+    {
+        cells_[i].clear();
+        weights_[i].clear();
+    }
+
+    if (mapping_ == mapping::centroid)
+    {
+        forAll(cellOf_, i)
+        {
+            if (cellOf_[i] >= 0)
+            {
+                cells_[i].append(cellOf_[i]);
+                weights_[i].append(1);
+            }
+        }
+        return;
+    }
+
+    // Kernel std: the owner knows its cell size; every rank needs sigma.
+    sigma_.setSize(n);
+    sigma_ = 0;
+    forAll(cellOf_, i)
+    {
+        if (cellOf_[i] >= 0)
+        {
+            const scalar dx = cbrt(V[cellOf_[i]]);
+            const scalar d = 2*exchange_->radius(i);
+            sigma_[i] = max(sigmaOverCell_*dx, sigmaOverDiameter_*d);
+        }
+    }
+    sumOverRanks(sigma_);
+
+    scalarList W(n, scalar(0));
+    const boundBox& meshBb = mesh_.bounds();
+    const indexedOctree<treeDataCell>& tree = mesh_.cellTree();
+
+    for (label i = 0; i < n; ++i)
+    {
+        if (exchange_->owner(i) < 0)
+        {
+            continue;
+        }
+        const point x = exchange_->position(i);
+        const scalar s = sigma_[i];
+        const scalar reach = 3*s;
+        const treeBoundBox box(x - vector::one*reach, x + vector::one*reach);
+        bool ownCellTaken = false;
+        if (box.overlaps(meshBb))
+        {
+            const labelList cand(tree.findBox(box));
+            for (const label c : cand)
+            {
+                const scalar r2 = magSqr(C[c] - x);
+                if (r2 <= sqr(reach))
+                {
+                    cells_[i].append(c);
+                    weights_[i].append(exp(-0.5*r2/sqr(s))*V[c]);
+                    ownCellTaken = ownCellTaken || (c == cellOf_[i]);
+                }
+            }
+        }
+        // The owner cell always carries weight, so no grain maps to nothing.
+        if (cellOf_[i] >= 0 && !ownCellTaken)
+        {
+            const label c = cellOf_[i];
+            cells_[i].append(c);
+            weights_[i].append(max(exp(-0.5*magSqr(C[c] - x)/sqr(s)), SMALL)*V[c]);
+        }
+        W[i] = sum(weights_[i]);
+    }
+    sumOverRanks(W);
+
+    forAll(weights_, i)
+    {
+        for (scalar& w : weights_[i])
+        {
+            w /= W[i];
+        }
+    }
+}
+
+
+void particleCoupling::updateVoidFraction()
+{
+    const scalarField& V = mesh_.V();
+    scalarField solid(mesh_.nCells(), 0);
+    forAll(cells_, i)
+    {
+        const scalar Vp = 4.0/3.0*pi*pow3(exchange_->radius(i));
+        forAll(cells_[i], k)
+        {
+            solid[cells_[i][k]] += weights_[i][k]*Vp;
+        }
+    }
+    scalarField& a = alpha_.primitiveFieldRef();
+    forAll(a, c)
+    {
+        a[c] = max(1 - solid[c]/V[c], epsMin_);
+    }
+    alpha_.correctBoundaryConditions();
+}
+
+
+void particleCoupling::computeForces()
+{
+    const label n = exchange_->size();
+    const scalarField& V = mesh_.V();
+    const scalar rho = rhoF_;
+    const scalar nu = nu_.value();
+
+    const volVectorField gradp(fvc::grad(p_));
+    const volVectorField vort(fvc::curl(U_));
+
+    // Sampled fluid state per grain: u, eps, grad p, DU/Dt, curl u
+    vectorList uS(n, Zero), gpS(n, Zero), aS(n, Zero), wS(n, Zero);
+    scalarList eS(n, scalar(0));
+
+    if (sampling_ == sampling::kernel)
+    {
+        forAll(cells_, i)
+        {
+            forAll(cells_[i], k)
+            {
+                const label c = cells_[i][k];
+                const scalar w = weights_[i][k];
+                uS[i] += w*U_[c];
+                eS[i] += w*alpha_[c];
+                gpS[i] += w*gradp[c];
+                aS[i] += w*DUDt_[c];
+                wS[i] += w*vort[c];
+            }
+        }
+        sumOverRanks(uS);
+        sumOverRanks(eS);
+        sumOverRanks(gpS);
+        sumOverRanks(aS);
+        sumOverRanks(wS);
+    }
+    else if (sampling_ == sampling::cell)
+    {
+        forAll(cellOf_, i)
+        {
+            const label c = cellOf_[i];
+            if (c < 0) continue;
+            uS[i] = U_[c];
+            eS[i] = alpha_[c];
+            gpS[i] = gradp[c];
+            aS[i] = DUDt_[c];
+            wS[i] = vort[c];
+        }
+    }
+    else
+    {
+        interpolationCellPoint<vector> Ui(U_);
+        interpolationCellPoint<scalar> ei(alpha_);
+        interpolationCellPoint<vector> gpi(gradp);
+        interpolationCellPoint<vector> ai(DUDt_);
+        interpolationCellPoint<vector> wi(vort);
+        forAll(cellOf_, i)
+        {
+            const label c = cellOf_[i];
+            if (c < 0) continue;
+            const point x = exchange_->position(i);
+            uS[i] = Ui.interpolate(x, c);
+            eS[i] = ei.interpolate(x, c);
+            gpS[i] = gpi.interpolate(x, c);
+            aS[i] = ai.interpolate(x, c);
+            wS[i] = wi.interpolate(x, c);
+        }
+    }
+
+    force_.setSize(n);   force_ = Zero;
+    torque_.setSize(n);  torque_ = Zero;
+    coupledForce_.setSize(n); coupledForce_ = Zero;
+    Fdrag_.setSize(n);   Fdrag_ = Zero;
+    Fpress_.setSize(n);  Fpress_ = Zero;
+    Fbuoy_.setSize(n);   Fbuoy_ = Zero;
+    Fam_.setSize(n);     Fam_ = Zero;
+    K_.setSize(n);       K_ = 0;
+    epsAt_.setSize(n);   epsAt_ = 0;
+
+    label nBad = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!exchange_->ownedHere(i))
+        {
+            continue;
+        }
+        const scalar d = 2*exchange_->radius(i);
+        const scalar Vp = pi*pow3(d)/6;
+        const vector v = exchange_->velocity(i);
+        const scalar eps = max(eS[i], epsMin_);
+        const vector w = uS[i] - v;
+
+        scalar K = drag_->coeff(d, mag(w), eps, nu, rho);
+        if (undisturbed_)
+        {
+            // The sampled velocity holds the grain's own regularised
+            // Stokeslet, -F/(6 pi mu sigma sqrt(pi)) for a Gaussian of std
+            // sigma (Maxey & Patel 2001); solving F = K (u_undisturbed - v)
+            // for F divides K by (1 - K/(6 pi mu sigma sqrt(pi))).
+            const scalar c = K/(6*pi*rho*nu*sigma_[i]*sqrt(pi));
+            K /= (1 - min(c, 0.5));
+        }
+        K_[i] = K;
+        epsAt_[i] = eps;
+        Fdrag_[i] = K*w;
+        if (pressureForce_)
+        {
+            // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
+            // part is not in p, so the buoyancy is returned explicitly.
+            Fpress_[i] = -rho*Vp*gpS[i];
+            Fbuoy_[i] = -rho*Vp*g_;
+        }
+        if (Cm_ > 0)
+        {
+            // YADE integrates the grain with density rho_p + Cm rho_f (the
+            // implicit -Cm rho_f V dv/dt part); -g removes the extra weight.
+            Fam_[i] = Cm_*rho*Vp*(aS[i] - g_);
+        }
+        if (rotationalDrag_)
+        {
+            torque_[i] = pi*rho*nu*pow3(d)*(0.5*wS[i] - exchange_->omega(i));
+        }
+        force_[i] = Fdrag_[i] + Fpress_[i] + Fbuoy_[i] + Fam_[i];
+        coupledForce_[i] = Fdrag_[i] + Cm_*rho*Vp*aS[i];
+
+        if (!std::isfinite(magSqr(force_[i])) || !std::isfinite(magSqr(torque_[i])))
+        {
+            ++nBad;
+            if (nBad <= 5)
+            {
+                Pout<< "ERROR: non-finite fluid force on coupled particle index "
+                    << i << " at " << exchange_->position(i) << ": u_f = " << uS[i]
+                    << " eps = " << eps << " grad p = " << gpS[i] << endl;
+            }
+        }
+    }
+    if (returnReduce(nBad, sumOp<label>()) > 0)
+    {
+        FatalErrorInFunction
+            << "non-finite fluid forces at time " << mesh_.time().timeName()
+            << ": the fluid solution has diverged (check the CFL number and"
+            << " the coupling time step against tau_p)" << exit(FatalError);
+    }
+
+    // Non-owners need the grains' coupled force to spread it.
+    sumOverRanks(coupledForce_);
+    if (implicitDrag_)
+    {
+        sumOverRanks(K_);
+        sumOverRanks(Fdrag_);
+    }
+    (void)V;
+}
+
+
+void particleCoupling::spreadSources()
+{
+    const scalarField& V = mesh_.V();
+    vectorField& f = fPart_.primitiveFieldRef();
+    scalarField& Ki = Kimp_.primitiveFieldRef();
+    vectorField& KU = KUp_.primitiveFieldRef();
+    f = Zero;
+    Ki = 0;
+    KU = Zero;
+
+    forAll(cells_, i)
+    {
+        const vector v = exchange_->velocity(i);
+        const vector Fexp =
+            implicitDrag_ ? coupledForce_[i] - Fdrag_[i] : coupledForce_[i];
+        forAll(cells_[i], k)
+        {
+            const label c = cells_[i][k];
+            const scalar w = weights_[i][k]/(rhoF_*V[c]);
+            f[c] -= w*Fexp;
+            if (implicitDrag_)
+            {
+                // -K (U_c - v): implicit in U_c, explicit in v
+                Ki[c] += w*K_[i];
+                KU[c] += w*K_[i]*v;
+            }
+        }
+    }
+    fPart_.correctBoundaryConditions();
+    Kimp_.correctBoundaryConditions();
+    KUp_.correctBoundaryConditions();
+}
+
+
+void particleCoupling::checkMomentumBalance()
+{
+    if (!checkBalance_)
+    {
+        return;
+    }
+    const scalarField& V = mesh_.V();
+    vector sumF(Zero);
+    scalar sumMag = 0;
+    forAll(coupledForce_, i)
+    {
+        sumF += coupledForce_[i];
+        sumMag += mag(coupledForce_[i]);
+    }
+    vector sumS(Zero);
+    forAll(V, c)
+    {
+        sumS += rhoF_*V[c]*(fPart_[c] - Kimp_[c]*U_[c] + KUp_[c]);
+    }
+    reduce(sumS, sumOp<vector>());
+
+    const scalar relErr = mag(sumF + sumS)/max(sumMag, VSMALL);
+    if (sumMag > 0)
+    {
+        maxBalanceError_ = max(maxBalanceError_, relErr);
+    }
+    if (balanceFile_.valid())
+    {
+        balanceFile_()
+            << mesh_.time().value() << ' ' << exchange_->size() << ' '
+            << sumF.x() << ' ' << sumF.y() << ' ' << sumF.z() << ' '
+            << sumS.x() << ' ' << sumS.y() << ' ' << sumS.z() << ' '
+            << (sumMag > 0 ? relErr : 0) << nl;
+    }
+    if (!implicitDrag_ && sumMag > 0 && relErr > 1e-8)
+    {
+        WarningInFunction
+            << "momentum imbalance " << relErr << " between the particle forces"
+            << " and the fluid source at time " << mesh_.time().timeName() << endl;
+    }
+}
+
+
+void particleCoupling::reportLost() const
+{
+    if (!Pstream::master() || nLost_ == 0)
+    {
+        return;
+    }
+    static label lastLost = 0;
+    if (nLost_ != lastLost)
+    {
+        Info<< "WARNING coupling: " << nLost_ << " coupled particle(s) outside the"
+            << " fluid mesh at time " << mesh_.time().timeName()
+            << " (no fluid force, no source):";
+        label shown = 0;
+        for (label i = 0; i < exchange_->size() && shown < 10; ++i)
+        {
+            if (exchange_->owner(i) < 0)
+            {
+                Info<< " index " << i << " at " << exchange_->position(i) << ';';
+                ++shown;
+            }
+        }
+        Info<< endl;
+    }
+    lastLost = nLost_;
+}
+
+
+void particleCoupling::writeParticles() const
+{
+    // Every rank contributes its owned grains; the master writes one file.
+    vectorList Fd(Fdrag_), Fp(Fpress_), Fb(Fbuoy_), Fa(Fam_), Ft(force_), Tq(torque_);
+    scalarList e(epsAt_);
+    if (!implicitDrag_)
+    {
+        sumOverRanks(Fd);
+    }
+    sumOverRanks(Fp);
+    sumOverRanks(Fb);
+    sumOverRanks(Fa);
+    sumOverRanks(Ft);
+    sumOverRanks(Tq);
+    sumOverRanks(e);
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const fileName dir(mesh_.time().path()/"postProcessing"/"particles");
+    mkDir(dir);
+    OFstream os(dir/(mesh_.time().timeName() + ".csv"));
+    os.precision(12);
+    os  << "index,owner,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,d_m,eps,"
+        << "Fdrag_x_N,Fdrag_y_N,Fdrag_z_N,Fpress_x_N,Fpress_y_N,Fpress_z_N,"
+        << "Fbuoy_x_N,Fbuoy_y_N,Fbuoy_z_N,Fam_x_N,Fam_y_N,Fam_z_N,"
+        << "F_x_N,F_y_N,F_z_N,T_x_Nm,T_y_Nm,T_z_Nm" << nl;
+    const auto put = [&os](const vector& v)
+    {
+        os << ',' << v.x() << ',' << v.y() << ',' << v.z();
+    };
+    for (label i = 0; i < exchange_->size(); ++i)
+    {
+        os << i << ',' << exchange_->owner(i);
+        put(exchange_->position(i));
+        put(exchange_->velocity(i));
+        os << ',' << 2*exchange_->radius(i) << ',' << e[i];
+        put(Fd[i]); put(Fp[i]); put(Fb[i]); put(Fa[i]); put(Ft[i]); put(Tq[i]);
+        os << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool particleCoupling::exchange()
+{
+    if (!enabled_)
+    {
+        return true;
+    }
+    if (!exchange_->receiveCount())
+    {
+        Info<< "Coupling: YADE ended the run after " << nExchanges_
+            << " exchanges" << nl << endl;
+        return false;
+    }
+    exchange_->receiveParticles();
+
+    locate();
+    mapGrains();
+    updateVoidFraction();
+    computeForces();
+    exchange_->sendForces(force_, torque_);
+
+    const scalar dtF = mesh_.time().deltaTValue();
+    const scalar dtY = exchange_->exchangeDeltaT(dtF);
+    if (!dtWarned_ && dtY > 0)
+    {
+        // YADE advances N = floor(dtF/dtY) steps per exchange (protocol 3.7)
+        const scalar N = (dtY < dtF) ? floor(dtF/dtY) : 1;
+        if (mag(N*dtY - dtF) > 1e-6*dtF)
+        {
+            WarningInFunction
+                << "YADE dt " << dtY << " s times its " << N << " steps per"
+                << " exchange is not the fluid dt " << dtF << " s: the clocks"
+                << " drift apart" << endl;
+            dtWarned_ = true;
+        }
+    }
+
+    spreadSources();
+    checkMomentumBalance();
+    if (mesh_.time().writeTime())
+    {
+        writeParticles();
+    }
+    reportLost();
+    ++nExchanges_;
+    return true;
+}
+
+} // End namespace yade
+} // End namespace Foam

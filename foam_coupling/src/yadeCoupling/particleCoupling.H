@@ -1,0 +1,151 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::yade::particleCoupling
+
+Description
+    Everything the fluid does with YADE's grains in one exchange, in stages:
+
+      locate         owning cell of each grain (octree, with a cell hint),
+                     owner election over all ranks (yadeExchange::findOwners)
+      mapGrains      per grain the cells it maps to and their weights w_ic
+                     (sum_c w_ic = 1): its containing cell ("centroid") or a
+                     Gaussian of std sigma = max(a dx, b d) ("kernel"), the
+                     weights spanning processor boundaries
+      voidFraction   eps_c = max(1 - sum_i w_ic V_i / V_c, eps_min)
+      sample         fluid velocity, eps, grad p, DU/Dt, vorticity at grains
+      forces         F_i = F_drag + F_pressure + F_buoyancy + F_addedMass,
+                     T_i = pi mu d^3 (omega_f - omega_p)
+      sources        the reaction of the coupled part (drag + added mass on
+                     the fluid's acceleration) spread with the same weights:
+                     f_c = -sum_i w_ic F_c,i / (rho V_c)  (m/s2), explicit, or
+                     with the drag part as an implicit coefficient
+
+    Model A of the volume-averaged equations: the fluid carries eps grad(p),
+    so the pressure part of the interaction is not a source term. Forces are
+    SI (N, N m); OpenFOAM's kinematic p and nu are multiplied by rho_f.
+
+SourceFiles
+    particleCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef yadeParticleCoupling_H
+#define yadeParticleCoupling_H
+
+#include "fvCFD.H"
+#include "yadeExchange.H"
+#include "dragModel.H"
+#include "OFstream.H"
+
+namespace Foam
+{
+namespace yade
+{
+
+class particleCoupling
+{
+public:
+
+    enum class mapping { centroid, kernel };
+    enum class sampling { cell, cellPoint, kernel };
+
+private:
+
+    // References to the solver's state
+
+        const fvMesh& mesh_;
+        const volVectorField& U_;
+        const volScalarField& p_;
+        volScalarField& alpha_;
+        volVectorField& fPart_;     //!< explicit source, m/s2
+        volScalarField& Kimp_;      //!< implicit drag coefficient, 1/s
+        volVectorField& KUp_;       //!< its particle-velocity part, m/s2
+        const volVectorField& DUDt_;
+
+    // Settings (constant/couplingProperties)
+
+        IOdictionary dict_;
+        bool enabled_;
+        scalar rhoF_;               //!< fluid density, kg/m3
+        dimensionedScalar nu_;      //!< kinematic viscosity, m2/s
+        vector g_;                  //!< gravity, m/s2
+        mapping mapping_;
+        sampling sampling_;
+        scalar sigmaOverCell_;
+        scalar sigmaOverDiameter_;
+        scalar epsMin_;
+        scalar Cm_;
+        bool pressureForce_;
+        bool undisturbed_;
+        bool rotationalDrag_;
+        bool implicitDrag_;
+        bool checkBalance_;
+        autoPtr<dragModel> drag_;
+        autoPtr<yadeExchange> exchange_;
+
+    // Per-exchange state
+
+        labelList cellOf_;          //!< local cell per grain, -1 if not here
+        labelList hint_;            //!< last cell found per index
+        scalarList sigma_;          //!< kernel std per grain, m
+        //- Local cells and normalised weights per grain (kernel/centroid)
+        List<DynamicList<label>> cells_;
+        List<DynamicList<scalar>> weights_;
+        vectorList force_, torque_, coupledForce_;
+        vectorList Fdrag_, Fpress_, Fbuoy_, Fam_;
+        scalarList K_, epsAt_;
+        label nLost_;
+        label nExchanges_;
+        bool dtWarned_;
+        scalar maxBalanceError_;
+        autoPtr<OFstream> balanceFile_;
+
+    // Private Member Functions
+
+        void readSettings();
+        void locate();
+        void mapGrains();
+        void updateVoidFraction();
+        void computeForces();
+        void spreadSources();
+        void checkMomentumBalance();
+        void reportLost() const;
+        void writeParticles() const;
+
+        //- Sum a flat list over the fluid ranks (no-op when serial)
+        static void sumOverRanks(scalarList& l);
+        static void sumOverRanks(vectorList& l);
+
+
+public:
+
+    particleCoupling
+    (
+        const fvMesh& mesh,
+        const volVectorField& U,
+        const volScalarField& p,
+        volScalarField& alpha,
+        volVectorField& fPart,
+        volScalarField& Kimp,
+        volVectorField& KUp,
+        const volVectorField& DUDt
+    );
+
+    bool enabled() const { return enabled_; }
+    bool needDUDt() const { return enabled_ && Cm_ > 0; }
+    bool implicitDrag() const { return implicitDrag_; }
+    scalar rhoF() const { return rhoF_; }
+    const dimensionedScalar& nu() const { return nu_; }
+
+    //- One exchange with YADE (S1-S6) and the source terms for this step.
+    //  Returns false when YADE has ended the run.
+    bool exchange();
+
+    //- Largest |sum F + integral source| / sum |F| seen so far
+    scalar maxBalanceError() const { return maxBalanceError_; }
+};
+
+} // End namespace yade
+} // End namespace Foam
+
+#endif

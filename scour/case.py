@@ -1,0 +1,404 @@
+"""One case description, declared once, with SI units and allowed ranges.
+
+Everything downstream reads this: the OpenFOAM dictionaries (scour/render_foam.py),
+the YADE script (yade_scripts/run_coupled.py) and post-processing. It is
+stdlib-only on purpose, so that YADE's interpreter (/usr/bin/python3.11) imports
+it without extra packages.
+
+A case file is TOML with one table per section below; keys carry their unit in
+their name (``diameter_m``, ``mu_Pa_s``). Unknown keys and out-of-range values
+are refused with the parameter, the value and the allowed range.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+try:  # Python >= 3.11
+    import tomllib
+except ModuleNotFoundError:  # pragma: no cover
+    tomllib = None
+
+
+class CaseError(ValueError):
+    """A case parameter is missing, unknown or outside its allowed range."""
+
+
+def si(unit: str, default: Any, lo=None, hi=None, lo_open=False, hi_open=False,
+       choices=None, doc: str = ""):
+    """A declared parameter: unit, default, allowed range (or choices) and meaning."""
+    meta = dict(unit=unit, lo=lo, hi=hi, lo_open=lo_open, hi_open=hi_open,
+                choices=choices, doc=doc)
+    if isinstance(default, (list, dict)):
+        return field(default_factory=lambda d=default: type(d)(d), metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+def _range_text(m) -> str:
+    if m["choices"]:
+        return "one of " + ", ".join(repr(c) for c in m["choices"])
+    lo = "-inf" if m["lo"] is None else repr(m["lo"])
+    hi = "+inf" if m["hi"] is None else repr(m["hi"])
+    left = "(" if (m["lo_open"] or m["lo"] is None) else "["
+    right = ")" if (m["hi_open"] or m["hi"] is None) else "]"
+    return f"{left}{lo}, {hi}{right}"
+
+
+def _check_scalar(name: str, value, m) -> None:
+    if m["choices"]:
+        if value not in m["choices"]:
+            raise CaseError(f"{name} = {value!r} is not allowed: must be {_range_text(m)}")
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return
+    if not math.isfinite(value):
+        raise CaseError(f"{name} = {value!r} is not a finite number")
+    lo, hi = m["lo"], m["hi"]
+    bad = ((lo is not None and (value < lo or (m["lo_open"] and value == lo)))
+           or (hi is not None and (value > hi or (m["hi_open"] and value == hi))))
+    if bad:
+        unit = f" {m['unit']}" if m["unit"] not in ("", "1") else ""
+        raise CaseError(f"{name} = {value!r}{unit} is outside the allowed range "
+                        f"{_range_text(m)}{unit}")
+
+
+class Section:
+    """Base of the case sections: construction from a dict and range checks."""
+
+    @classmethod
+    def from_dict(cls, section: str, data: dict):
+        known = {f.name: f for f in fields(cls)}
+        unknown = sorted(set(data) - set(known))
+        if unknown:
+            raise CaseError(f"[{section}] unknown key(s) {unknown}; known: {sorted(known)}")
+        kwargs = {}
+        for name, f in known.items():
+            if name not in data:
+                continue
+            value = data[name]
+            default = (f.default_factory() if f.default_factory is not dataclasses.MISSING
+                       else f.default)
+            if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            if isinstance(default, list) and not isinstance(value, list):
+                raise CaseError(f"{section}.{name} = {value!r} must be a list like {default!r}")
+            if isinstance(default, list) and len(value) != len(default):
+                raise CaseError(f"{section}.{name} = {value!r} must have {len(default)} entries")
+            kwargs[name] = value
+        obj = cls(**kwargs)
+        obj.check(section)
+        return obj
+
+    def check(self, section: str) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            values = value if isinstance(value, list) else [value]
+            for v in values:
+                _check_scalar(f"{section}.{f.name}", v, f.metadata)
+
+    def describe(self) -> dict:
+        return {f.name: dict(value=getattr(self, f.name), unit=f.metadata["unit"],
+                             range=_range_text(f.metadata), doc=f.metadata["doc"])
+                for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class Fluid(Section):
+    rho_kg_m3: float = si("kg/m^3", 1000.0, lo=1.0, hi=2.0e4, doc="fluid density")
+    mu_Pa_s: float = si("Pa s", 1.0e-3, lo=0.0, hi=1.0e3, lo_open=True,
+                        doc="dynamic viscosity (ten Cate oils: 0.058-0.373 Pa s)")
+
+    @property
+    def nu_m2_s(self) -> float:
+        return self.mu_Pa_s / self.rho_kg_m3
+
+
+@dataclass(frozen=True)
+class Grains(Section):
+    diameter_m: float = si("m", 1.0e-3, lo=0.0, hi=1.0, lo_open=True,
+                           doc="median grain diameter d50")
+    diameter_spread: float = si("1", 0.0, lo=0.0, hi=0.5,
+                                doc="relative half-width of the uniform diameter spread")
+    rho_kg_m3: float = si("kg/m^3", 2500.0, lo=1.0, hi=2.0e4, doc="grain density")
+    contact_time_s: float = si("s", 1.0e-4, lo=0.0, hi=1.0, lo_open=True,
+                               doc="duration of a binary spring-dashpot contact; sets k_n "
+                                   "and c_n together with the restitution (YADE ViscElMat tc)")
+    friction: float = si("1", 0.1, lo=0.0, hi=2.0, doc="Coulomb friction coefficient (paper: 0.1)")
+    restitution: float = si("1", 0.98, lo=0.0, hi=1.0, lo_open=True,
+                            doc="normal restitution coefficient (paper: 0.98)")
+
+
+@dataclass(frozen=True)
+class Domain(Section):
+    min_m: list = si("m", [0.0, 0.0, 0.0], doc="lower corner of the fluid box")
+    max_m: list = si("m", [0.1, 0.1, 0.1], doc="upper corner of the fluid box")
+    cells: list = si("1", [10, 10, 10], lo=1, hi=100000, doc="cells along x, y, z")
+
+    def check(self, section: str) -> None:
+        super().check(section)
+        for k in range(3):
+            if not self.max_m[k] > self.min_m[k]:
+                raise CaseError(f"{section}.max_m[{k}] = {self.max_m[k]} must exceed "
+                                f"{section}.min_m[{k}] = {self.min_m[k]}")
+            if not isinstance(self.cells[k], int):
+                raise CaseError(f"{section}.cells[{k}] = {self.cells[k]!r} must be an integer")
+
+    @property
+    def cell_size_m(self) -> list:
+        return [(self.max_m[k] - self.min_m[k]) / self.cells[k] for k in range(3)]
+
+    @property
+    def n_cells(self) -> int:
+        return self.cells[0] * self.cells[1] * self.cells[2]
+
+    def contains(self, p, margin: float = 0.0) -> bool:
+        return all(self.min_m[k] + margin <= p[k] <= self.max_m[k] - margin for k in range(3))
+
+
+SCENES = ("single_sphere", "floor_layer", "leaving_grain")
+
+
+@dataclass(frozen=True)
+class Scene(Section):
+    kind: str = si("", "single_sphere", choices=SCENES,
+                   doc="what the YADE script builds: one sphere, a layer of grains on the "
+                       "floor, or one grain launched out of the fluid box")
+    centre_m: list = si("m", [0.05, 0.05, 0.05], doc="single_sphere/leaving_grain: start centre")
+    velocity_m_s: list = si("m/s", [0.0, 0.0, 0.0], doc="initial grain velocity")
+    layer_counts: list = si("1", [10, 10, 10], lo=1, hi=10000,
+                            doc="floor_layer: grains along x, y and layers in z")
+    layer_gap_over_d: float = si("1", 0.05, lo=0.0, hi=10.0,
+                                 doc="floor_layer: lateral gap between neighbours, over d")
+    settle_time_s: float = si("s", 0.0, lo=0.0, hi=100.0,
+                              doc="DEM-only time to let grains settle before coupling starts")
+    floor: bool = si("", True, doc="a rigid floor at domain.min_m[2] in DEM")
+
+
+@dataclass(frozen=True)
+class Coupling(Section):
+    dt_fluid_s: float = si("s", 1.0e-4, lo=0.0, hi=1.0, lo_open=True,
+                           doc="CFD time step = one exchange")
+    dem_steps_per_exchange: int = si("1", 50, lo=1, hi=100000,
+                                     doc="DEM steps per CFD step (>= 50 keeps the exchange cheap)")
+    drag: str = si("", "SchillerNaumann",
+                   choices=("Stokes", "SchillerNaumann", "DiFelice", "ErgunWenYu"),
+                   doc="drag law, by name")
+    drag_treatment: str = si("", "explicit", choices=("explicit", "semiImplicit"),
+                             doc="drag reaction in the fluid: explicit source, or implicit "
+                                 "coefficient plus explicit particle-velocity part")
+    void_fraction: str = si("", "centroid", choices=("centroid", "kernel"),
+                            doc="how grains are mapped to cells: containing cell, or a "
+                                "Gaussian kernel (grains comparable to or larger than cells)")
+    velocity_sampling: str = si("", "cellPoint", choices=("cell", "cellPoint", "kernel"),
+                                doc="fluid velocity seen by a grain")
+    kernel_sigma_over_cell: float = si("1", 1.0, lo=0.1, hi=10.0,
+                                       doc="Gaussian kernel std over the local cell size")
+    kernel_sigma_over_diameter: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                           doc="Gaussian kernel std over the grain diameter "
+                                               "(the larger of the two rules wins)")
+    eps_min: float = si("1", 0.3, lo=0.0, hi=1.0, lo_open=True, hi_open=True,
+                        doc="floor of the fluid fraction")
+    added_mass_coefficient: float = si("1", 0.0, lo=0.0, hi=2.0,
+                                       doc="C_m; 0 switches added mass off")
+    pressure_force: bool = si("", True, doc="return -V grad(p) and the buoyancy")
+    undisturbed_correction: bool = si("", False,
+                                      doc="remove the grain's own Stokeslet from the "
+                                          "sampled velocity (kernel sampling only)")
+    rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
+    force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
+                             doc="YADE FoamCoupling isGaussianInterp False/True")
+    terminate_signal: str = si("", "negative", choices=("negative", "ten"),
+                               doc="how YADE ends the run: a negative count (ours; any "
+                                   "particle count allowed) or killMPI()'s 10")
+    check_momentum_balance: bool = si("", True,
+                                      doc="log sum(F_particles) + integral(source) each exchange")
+
+    @property
+    def dt_dem_s(self) -> float:
+        # A hair below dt_fluid/N so YADE's truncating (long)(dtF/dtYade) gives N
+        # (protocol spec 3.7).
+        return self.dt_fluid_s / self.dem_steps_per_exchange * (1.0 - 1e-9)
+
+
+@dataclass(frozen=True)
+class Run(Section):
+    end_time_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
+                           doc="simulated time of the coupled run")
+    fluid_ranks: int = si("1", 1, lo=1, hi=4096, doc="OpenFOAM ranks K")
+    write_interval_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
+                                 doc="field and particle-force output interval")
+    progress_interval_s: float = si("s", 5.0, lo=0.1, hi=3600.0,
+                                    doc="wall-clock seconds between progress lines")
+    stall_timeout_s: float = si("s", 300.0, lo=5.0, hi=1.0e6,
+                                doc="kill the job if neither side prints for this long")
+    gravity_m_s2: list = si("m/s^2", [0.0, 0.0, -9.81], doc="gravity (YADE applies the weight)")
+    cfl_max: float = si("1", 0.5, lo=0.0, hi=1.0, lo_open=True,
+                        doc="largest Courant number the PISO scheme is run at")
+
+
+SECTIONS = {"fluid": Fluid, "grains": Grains, "domain": Domain, "scene": Scene,
+            "coupling": Coupling, "run": Run}
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    fluid: Fluid
+    grains: Grains
+    domain: Domain
+    scene: Scene
+    coupling: Coupling
+    run: Run
+
+    # ---- derived numbers, computed in one place -------------------------------
+    @property
+    def particle_relaxation_time_s(self) -> float:
+        """tau_p = (rho_p + C_m rho_f) d^2 / (18 mu), for the smallest grain."""
+        d = self.grains.diameter_m * (1.0 - self.grains.diameter_spread)
+        rho_eff = self.grains.rho_kg_m3 + self.coupling.added_mass_coefficient * self.fluid.rho_kg_m3
+        return rho_eff * d * d / (18.0 * self.fluid.mu_Pa_s)
+
+    @property
+    def stokes_velocity_m_s(self) -> float:
+        """Unbounded Stokes settling velocity of the median grain, (rho_p - rho_f) g d^2/(18 mu)."""
+        g = math.sqrt(sum(c * c for c in self.run.gravity_m_s2))
+        d = self.grains.diameter_m
+        return (self.grains.rho_kg_m3 - self.fluid.rho_kg_m3) * g * d * d / (18.0 * self.fluid.mu_Pa_s)
+
+    @property
+    def dem_critical_step_s(self) -> float:
+        """Stability limit of the explicit DEM step for the spring-dashpot contact.
+
+        A binary contact of duration t_c has omega_n = sqrt(pi^2 + ln^2 e)/t_c; leapfrog
+        is stable below 2/omega_n. A grain in a bed has several contacts in series, so
+        a safety factor 0.3 is applied (about t_c/5 for e near 1).
+        """
+        e = self.grains.restitution
+        omega = math.sqrt(math.pi ** 2 + math.log(e) ** 2) / self.grains.contact_time_s
+        return 0.3 * 2.0 / omega
+
+    @property
+    def n_grains(self) -> int:
+        s = self.scene
+        if s.kind == "floor_layer":
+            return s.layer_counts[0] * s.layer_counts[1] * s.layer_counts[2]
+        return 1
+
+    def as_dict(self) -> dict:
+        out = {"name": self.name}
+        for sec in SECTIONS:
+            out[sec] = dataclasses.asdict(getattr(self, sec))
+        out["derived"] = {
+            "nu_m2_s": self.fluid.nu_m2_s,
+            "dt_dem_s": self.coupling.dt_dem_s,
+            "particle_relaxation_time_s": self.particle_relaxation_time_s,
+            "stokes_velocity_m_s": self.stokes_velocity_m_s,
+            "dem_critical_step_s": self.dem_critical_step_s,
+            "n_grains": self.n_grains,
+            "cell_size_m": self.domain.cell_size_m,
+        }
+        return out
+
+    # ---- cross-parameter checks, all before launch -----------------------------
+    def check(self) -> None:
+        c, g = self.coupling, self.grains
+        if c.dt_dem_s > self.dem_critical_step_s:
+            raise CaseError(
+                f"coupling.dt_fluid_s / coupling.dem_steps_per_exchange = {c.dt_dem_s:.4g} s "
+                f"(the DEM step) is above the DEM critical step {self.dem_critical_step_s:.4g} s "
+                f"(0.3 * 2/omega_n for grains.contact_time_s = {g.contact_time_s:g} s): allowed "
+                f"range (0, {self.dem_critical_step_s:.4g}] s; raise "
+                f"coupling.dem_steps_per_exchange or grains.contact_time_s")
+        tau = self.particle_relaxation_time_s
+        if c.dt_fluid_s > tau:
+            raise CaseError(
+                f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the explicit, "
+                f"lagged coupling: it must not exceed the particle relaxation time "
+                f"tau_p = {tau:.4g} s; allowed range (0, {tau:.4g}] s")
+        dx = min(self.domain.cell_size_m)
+        u = max(abs(self.stokes_velocity_m_s), math.sqrt(sum(v * v for v in self.scene.velocity_m_s)))
+        if u * c.dt_fluid_s / dx > self.run.cfl_max:
+            raise CaseError(
+                f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s gives a Courant number "
+                f"{u * c.dt_fluid_s / dx:.3g} (velocity scale {u:.3g} m/s, cell {dx:.3g} m), "
+                f"above run.cfl_max = {self.run.cfl_max}; allowed range "
+                f"(0, {self.run.cfl_max * dx / u:.4g}] s")
+        if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
+            raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
+        if c.undisturbed_correction and c.velocity_sampling != "kernel":
+            raise CaseError("coupling.undisturbed_correction = true needs coupling.velocity_sampling = 'kernel'")
+        if c.terminate_signal == "ten" and self.n_grains == 10:
+            raise CaseError("exactly 10 coupled grains reads as 'terminate' in YADE 2023.02a's "
+                            "killMPI() protocol: use coupling.terminate_signal = 'negative' or "
+                            "another grain count")
+        if self.scene.kind in ("single_sphere", "leaving_grain"):
+            if not self.domain.contains(self.scene.centre_m, 0.5 * g.diameter_m * 0.999) \
+                    and self.scene.kind == "single_sphere":
+                raise CaseError(f"scene.centre_m = {self.scene.centre_m} puts the sphere outside "
+                                f"the fluid box {self.domain.min_m}..{self.domain.max_m}")
+        if self.run.write_interval_s < c.dt_fluid_s:
+            raise CaseError(f"run.write_interval_s = {self.run.write_interval_s:g} s is below "
+                            f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s")
+
+
+def _set_dotted(data: dict, key: str, raw: str) -> None:
+    if "." not in key:
+        raise CaseError(f"override {key!r} must be section.key=value")
+    sec, name = key.split(".", 1)
+    if sec not in SECTIONS:
+        raise CaseError(f"override {key!r}: unknown section {sec!r}; known: {sorted(SECTIONS)}")
+    try:
+        value = json.loads(raw)
+    except json.JSONDecodeError:
+        value = raw  # a bare string such as DiFelice
+    data.setdefault(sec, {})[name] = value
+
+
+def from_dict(data: dict, name: str = "case") -> Case:
+    data = dict(data)
+    data.pop("derived", None)
+    name = data.pop("name", name)
+    unknown = sorted(set(data) - set(SECTIONS))
+    if unknown:
+        raise CaseError(f"unknown section(s) {unknown}; known: {sorted(SECTIONS)}")
+    parts = {sec: cls.from_dict(sec, data.get(sec, {})) for sec, cls in SECTIONS.items()}
+    case = Case(name=name, **parts)
+    case.check()
+    return case
+
+
+def load(path, overrides=()) -> Case:
+    """Read a case: a TOML file (or a directory holding case.toml) or a resolved case.json.
+
+    overrides: iterable of "section.key=value" strings (values parsed as JSON).
+    """
+    path = Path(path)
+    if path.is_dir():
+        path = path / "case.toml"
+    if not path.exists():
+        raise CaseError(f"case file {path} does not exist")
+    if path.suffix == ".json":
+        data = json.loads(path.read_text())
+    else:
+        if tomllib is None:  # pragma: no cover
+            raise CaseError("reading TOML needs Python >= 3.11")
+        data = tomllib.loads(path.read_text())
+    name = data.pop("name", path.parent.name if path.name == "case.toml" else path.stem)
+    for ov in overrides:
+        if "=" not in ov:
+            raise CaseError(f"override {ov!r} must be section.key=value")
+        k, v = ov.split("=", 1)
+        _set_dotted(data, k.strip(), v.strip())
+    return from_dict(data, name=name)
+
+
+def save_json(case: Case, path) -> None:
+    """Write the resolved case atomically (YADE and post-processing read it)."""
+    path = Path(path)
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(json.dumps(case.as_dict(), indent=2, sort_keys=True))
+    tmp.replace(path)

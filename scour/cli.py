@@ -1,0 +1,74 @@
+"""Command line: `scour check|run CASE ...` (also `python3 -m scour`)."""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from . import case as case_mod
+
+
+def _load(args):
+    over = list(args.set or [])
+    if getattr(args, "fluid_ranks", None):
+        over.append(f"run.fluid_ranks={args.fluid_ranks}")
+    if getattr(args, "end_time", None):
+        over.append(f"run.end_time_s={args.end_time}")
+    return case_mod.load(resolve_case(args.case), over)
+
+
+def resolve_case(name: str) -> Path:
+    p = Path(name)
+    if p.exists():
+        return p
+    root = Path(__file__).resolve().parent.parent / "cases"
+    if (root / name).exists():
+        return root / name
+    raise case_mod.CaseError(f"case {name!r} not found (neither a path nor cases/{name}); "
+                             f"known: {sorted(q.name for q in root.iterdir() if q.is_dir())}")
+
+
+def cmd_check(args) -> int:
+    c = _load(args)
+    print(f"case {c.name}: ok ({c.n_grains} grains, {c.domain.n_cells} cells, "
+          f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
+          f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s)")
+    return 0
+
+
+def cmd_run(args) -> int:
+    from . import run
+    c = _load(args)
+    out = Path(args.out) if args.out else (Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    print(f"[scour] {c.name}: {c.n_grains} grains, {c.domain.n_cells} cells, "
+          f"{c.run.fluid_ranks} fluid rank(s) -> {out}", flush=True)
+    rec = run.launch(c, out)
+    print(f"[scour] done in {rec['wall_s']:.1f} s: {out}")
+    return 0
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="scour", description=__doc__)
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for name, fn, help_ in (("check", cmd_check, "validate a case, launch nothing"),
+                            ("run", cmd_run, "run a coupled case")):
+        p = sub.add_parser(name, help=help_)
+        p.add_argument("case", help="case directory, case.toml, or a name under cases/")
+        p.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                       help="override a case value (repeatable)")
+        p.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K")
+        p.add_argument("--end-time", type=float, help="simulated time, s")
+        if name == "run":
+            p.add_argument("--out", help="run directory (default runs/<case>-<time>)")
+        p.set_defaults(fn=fn)
+    args = ap.parse_args(argv)
+    from .run import RunError
+    try:
+        return args.fn(args)
+    except case_mod.CaseError as e:
+        print(f"scour: bad input: {e}", file=sys.stderr)
+        return 2
+    except RunError as e:
+        print(f"scour: {e}", file=sys.stderr)
+        return 1

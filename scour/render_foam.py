@@ -1,0 +1,149 @@
+"""Case description -> OpenFOAM case directory (the only module that knows PyFoam).
+
+Values come from scour.case only; schemes and linear-solver settings that are not
+physical parameters live here, next to the dictionaries they belong to.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from PyFoam.Basics.DataStructures import DictProxy, Field, Vector
+from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
+
+from .case import Case
+
+
+def _dict(entries: dict) -> DictProxy:
+    d = DictProxy()
+    for k, v in entries.items():
+        d[k] = _dict(v) if isinstance(v, dict) else v
+    return d
+
+
+def _write(path: Path, entries: dict, cls: str = "dictionary", location: str = "") -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    header = {"version": "2.0", "format": "ascii", "class": cls, "object": path.name}
+    if location:
+        header["location"] = f'"{location}"'
+    text = str(FoamFileGenerator(_dict(entries), header=header))
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("// Written by scour.render_foam from the case description; do not edit.\n"
+                   + text)
+    tmp.replace(path)
+
+
+def _vec(v) -> Vector:
+    return Vector(*[float(x) for x in v])
+
+
+def _dimensioned(dims: str, value) -> str:
+    return f"{dims} {value!r}"
+
+
+def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
+    """Write 0/, constant/ and system/ of the fluid case; returns fluid_dir."""
+    fluid_dir = Path(fluid_dir)
+    c, dom, run = case.coupling, case.domain, case.run
+    n_steps = int(round(run.end_time_s / c.dt_fluid_s))
+    write_every = max(1, int(round(run.write_interval_s / c.dt_fluid_s)))
+
+    # ---- system -----------------------------------------------------------
+    _write(fluid_dir / "system/controlDict", {
+        "application": "scourFoam",
+        "startFrom": "startTime",
+        "startTime": 0,
+        "stopAt": "endTime",
+        # Coupled runs end on YADE's signal; endTime only bounds fluid-only runs.
+        "endTime": repr(n_steps * c.dt_fluid_s),
+        "deltaT": repr(c.dt_fluid_s),
+        "writeControl": "timeStep",
+        "writeInterval": write_every,
+        "purgeWrite": 0,
+        "writeFormat": "ascii",
+        "writePrecision": 10,
+        "writeCompression": "off",
+        "timeFormat": "general",
+        "timePrecision": 10,
+        "runTimeModifiable": "false",
+    })
+    x0, x1, nc = dom.min_m, dom.max_m, dom.cells
+    pts = [(x0[0], x0[1], x0[2]), (x1[0], x0[1], x0[2]), (x1[0], x1[1], x0[2]),
+           (x0[0], x1[1], x0[2]), (x0[0], x0[1], x1[2]), (x1[0], x0[1], x1[2]),
+           (x1[0], x1[1], x1[2]), (x0[0], x1[1], x1[2])]
+    block_text = (
+        "convertToMeters 1;\n"
+        "vertices\n(\n" + "".join(f"    ({p[0]!r} {p[1]!r} {p[2]!r})\n" for p in pts) + ");\n"
+        f"blocks\n(\n    hex (0 1 2 3 4 5 6 7) ({nc[0]} {nc[1]} {nc[2]}) simpleGrading (1 1 1)\n);\n"
+        "edges ();\n"
+        "boundary\n(\n    walls\n    {\n        type wall;\n        faces\n        (\n"
+        "            (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)\n"
+        "        );\n    }\n);\nmergePatchPairs ();\n")
+    path = fluid_dir / "system/blockMeshDict"
+    path.write_text("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+                    "    object blockMeshDict;\n}\n// Written by scour.render_foam.\n"
+                    + block_text)
+
+    linear = "Gauss linear"
+    _write(fluid_dir / "system/fvSchemes", {
+        "ddtSchemes": {"default": "Euler"},
+        "gradSchemes": {"default": linear},
+        "divSchemes": {"default": linear,
+                       "div(alphaPhi,U)": "Gauss limitedLinearV 1"},
+        "laplacianSchemes": {"default": "Gauss linear corrected"},
+        "interpolationSchemes": {"default": "linear"},
+        "snGradSchemes": {"default": "corrected"},
+    })
+    # Tight tolerances: K = 1 and K = 2 fluid ranks must agree to 1e-6.
+    p_solver = {"solver": "PCG", "preconditioner": "DIC", "tolerance": 1e-12, "relTol": 0}
+    u_solver = {"solver": "smoothSolver", "smoother": "symGaussSeidel",
+                "tolerance": 1e-13, "relTol": 0}
+    _write(fluid_dir / "system/fvSolution", {
+        "solvers": {"p": p_solver, "pFinal": p_solver, "U": u_solver, "UFinal": u_solver},
+        "PISO": {"nCorrectors": 2, "nNonOrthogonalCorrectors": 0,
+                 "pRefCell": 0, "pRefValue": 0, "momentumPredictor": "yes"},
+    })
+    _write(fluid_dir / "system/decomposeParDict", {
+        "numberOfSubdomains": run.fluid_ranks,
+        "method": "simple",
+        "coeffs": {"n": Vector(1, 1, run.fluid_ranks)},
+    })
+
+    # ---- constant -----------------------------------------------------------
+    f = case.fluid
+    _write(fluid_dir / "constant/transportProperties", {
+        "transportModel": "Newtonian",
+        "nu": _dimensioned("[0 2 -1 0 0 0 0]", f.nu_m2_s),
+    })
+    _write(fluid_dir / "constant/couplingProperties", {
+        "enabled": "true" if coupled else "false",
+        "rhoFluid": repr(f.rho_kg_m3),
+        "nu": repr(f.nu_m2_s),
+        "g": _vec(run.gravity_m_s2),
+        "drag": c.drag,
+        "dragTreatment": c.drag_treatment,
+        "voidFraction": c.void_fraction,
+        "velocitySampling": c.velocity_sampling,
+        "kernelSigmaOverCell": repr(c.kernel_sigma_over_cell),
+        "kernelSigmaOverDiameter": repr(c.kernel_sigma_over_diameter),
+        "epsMin": repr(c.eps_min),
+        "addedMassCoefficient": repr(c.added_mass_coefficient),
+        "pressureForce": "true" if c.pressure_force else "false",
+        "undisturbedCorrection": "true" if c.undisturbed_correction else "false",
+        "rotationalDrag": "true" if c.rotational_drag else "false",
+        "forceExchange": c.force_exchange,
+        "terminateSignal": c.terminate_signal,
+        "checkMomentumBalance": "true" if c.check_momentum_balance else "false",
+    })
+
+    # ---- 0 --------------------------------------------------------------------
+    _write(fluid_dir / "0/U", {
+        "dimensions": "[0 1 -1 0 0 0 0]",
+        "internalField": Field(Vector(0, 0, 0)),
+        "boundaryField": {"walls": {"type": "noSlip"}},
+    }, cls="volVectorField", location="0")
+    _write(fluid_dir / "0/p", {
+        "dimensions": "[0 2 -2 0 0 0 0]",
+        "internalField": Field(0),
+        "boundaryField": {"walls": {"type": "zeroGradient"}},
+    }, cls="volScalarField", location="0")
+    return fluid_dir

@@ -1,0 +1,209 @@
+"""Build a run directory from a case and launch the MPMD job YADE : scourFoam.
+
+    run dir/
+      case.json        the resolved case (YADE and post-processing read it)
+      run.json         launch record: command, ranks, versions, git commit
+      fluid/           the OpenFOAM case (0/ constant/ system/, processor*/)
+      yade/            trajectory.csv, final.json
+      log.yade         YADE's output (also echoed: progress, warnings)
+      log.scourFoam.R  one log per fluid world rank R; log.blockMesh, log.decomposePar
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+from . import case as case_mod
+from . import render_foam
+
+ROOT = Path(__file__).resolve().parent.parent
+BUILD = ROOT / "build"
+YADE_SCRIPT = ROOT / "yade_scripts" / "run_coupled.py"
+FLUID_RANK = ROOT / "foam_coupling" / "run_fluid_rank.sh"
+SYSTEM_PYTHON = "/usr/bin/python3"   # YADE's interpreter, not the pyenv python3
+
+
+class RunError(RuntimeError):
+    """The coupled job failed; the message says which side and where to look."""
+
+
+_foam_env_cache: dict | None = None
+
+
+def foam_env() -> dict:
+    """The environment of build/foam_env.sh (OpenFOAM v1912 plus our build)."""
+    global _foam_env_cache
+    if _foam_env_cache is None:
+        env_file = BUILD / "foam_env.sh"
+        if not env_file.exists():
+            raise RunError(f"{env_file} is missing: run `make build` (tools/build_foam.sh)")
+        out = subprocess.run(["bash", "-c", f"source {shlex.quote(str(env_file))} && env -0"],
+                             check=True, capture_output=True).stdout
+        env = dict(item.split("=", 1) for item in out.decode().split("\0") if "=" in item)
+        env["OMPI_ALLOW_RUN_AS_ROOT"] = "1"
+        env["OMPI_ALLOW_RUN_AS_ROOT_CONFIRM"] = "1"
+        _foam_env_cache = env
+    return dict(_foam_env_cache)
+
+
+def solver_binary() -> Path:
+    exe = BUILD / "bin" / "scourFoam"
+    if not exe.exists():
+        raise RunError(f"{exe} is missing: run `make build`")
+    return exe
+
+
+def _run_tool(args, cwd: Path, log: Path, env: dict) -> None:
+    with open(log, "w") as fh:
+        rc = subprocess.run(args, cwd=cwd, stdout=fh, stderr=subprocess.STDOUT, env=env).returncode
+    if rc != 0:
+        tail = "".join(log.read_text().splitlines(True)[-15:])
+        raise RunError(f"{args[0]} failed (exit {rc}); see {log}:\n{tail}")
+
+
+def prepare(case: case_mod.Case, run_dir: Path) -> Path:
+    """Write the run directory and mesh the fluid case."""
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    case_mod.save_json(case, run_dir / "case.json")
+    fluid = render_foam.write_case(case, run_dir / "fluid")
+    env = foam_env()
+    _run_tool(["blockMesh", "-case", str(fluid)], run_dir, run_dir / "log.blockMesh", env)
+    if case.run.fluid_ranks > 1:
+        _run_tool(["decomposePar", "-force", "-case", str(fluid)], run_dir,
+                  run_dir / "log.decomposePar", env)
+    return fluid
+
+
+def mpiexec_command(case: case_mod.Case, run_dir: Path) -> list:
+    K = case.run.fluid_ranks
+    env = foam_env()
+    fluid_ld = f"{env['FOAM_PSTREAM_SPLIT']}:{env.get('LD_LIBRARY_PATH', '')}"
+    cmd = ["mpiexec", "--oversubscribe",
+           "-n", "1", SYSTEM_PYTHON, "-u", str(YADE_SCRIPT),
+           ":",
+           # -x applies per application context (protocol spec 2.1): after the ':'.
+           "-n", str(K), "-x", f"LD_LIBRARY_PATH={fluid_ld}",
+           "bash", str(FLUID_RANK), str(solver_binary()), str(run_dir / "fluid"), str(run_dir)]
+    if K > 1:
+        cmd.append("-parallel")
+    return cmd
+
+
+def _versions() -> dict:
+    def out(args):
+        try:
+            return subprocess.run(args, capture_output=True, text=True, cwd=ROOT).stdout.strip()
+        except OSError:
+            return ""
+    return {"git_commit": out(["git", "rev-parse", "HEAD"]),
+            "yade": out(["dpkg-query", "-W", "-f=${Version}", "yade"]),
+            "openfoam": out(["dpkg-query", "-W", "-f=${Version}", "openfoam"]),
+            "python": sys.version.split()[0]}
+
+
+_DEATH = re.compile(r"rank (\d+) with PID (\d+) on node \S+ (exited on signal (\d+)|"
+                    r"exited with status (\d+)|returned a non-zero exit code)")
+
+
+def _explain_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
+    if stalled:
+        return ("the coupled job stalled (no output from either side) and was killed; "
+                f"see {run_dir}/log.yade and {run_dir}/log.scourFoam.*")
+    side = None
+    m = _DEATH.search(output)
+    if m:
+        rank = int(m.group(1))
+        side = "YADE (world rank 0)" if rank == 0 else f"the fluid solver (world rank {rank})"
+        how = f"signal {m.group(4)}" if m.group(4) else "a non-zero exit"
+        msg = f"{side} died ({how}); mpiexec stopped the other side"
+    elif "MPI_ABORT" in output:
+        who = re.search(r"MPI_ABORT was invoked on rank (\d+)", output)
+        rank = int(who.group(1)) if who else -1
+        side = "YADE (world rank 0)" if rank == 0 else "the fluid solver"
+        msg = f"{side} aborted the job"
+    else:
+        msg = f"mpiexec exited with {rc}"
+    fatal = []
+    for log in sorted(run_dir.glob("log.scourFoam.*")):
+        text = log.read_text(errors="replace")
+        i = text.find("FOAM FATAL")
+        if i >= 0:
+            fatal.append(f"{log.name}: " + " ".join(text[i:i + 600].split()))
+    return msg + (("; " + " | ".join(fatal)) if fatal else "") + \
+        f". Logs: {run_dir}/log.yade, {run_dir}/log.scourFoam.*"
+
+
+def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
+    """Run the coupled job to the end; returns run.json. Raises RunError on failure."""
+    run_dir = Path(run_dir).resolve()
+    prepare(case, run_dir)
+    cmd = mpiexec_command(case, run_dir)
+    env = foam_env()
+    env["SCOUR_CASE"] = str(run_dir / "case.json")
+    env["SCOUR_RUN_DIR"] = str(run_dir)
+    env["PYTHONPATH"] = f"{BUILD / 'yadeimport'}:{ROOT}"
+    _yadeimport_link()
+    record = {"command": cmd, "fluid_ranks": case.run.fluid_ranks,
+              "started": time.strftime("%Y-%m-%dT%H:%M:%S"), **_versions()}
+    _write_json(run_dir / "run.json", record)
+
+    t0 = time.time()
+    proc = subprocess.Popen(cmd, cwd=run_dir, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    last = [time.time()]
+    lines: list = []
+
+    def pump():
+        with open(run_dir / "log.yade", "w") as log:
+            for line in proc.stdout:
+                log.write(line)
+                log.flush()
+                lines.append(line)
+                last[0] = time.time()
+                if echo and (line.startswith("[yade]") or "WARNING" in line
+                             or "ERROR" in line or "Error" in line):
+                    print(line, end="", flush=True)
+
+    reader = threading.Thread(target=pump, daemon=True)
+    reader.start()
+    stalled = False
+    while proc.poll() is None:
+        time.sleep(0.5)
+        fluid_mtime = max((p.stat().st_mtime for p in run_dir.glob("log.scourFoam.*")),
+                          default=0.0)
+        quiet = time.time() - max(last[0], fluid_mtime)
+        if quiet > case.run.stall_timeout_s:
+            stalled = True
+            os.killpg(proc.pid, signal.SIGKILL)
+            break
+    rc = proc.wait()
+    reader.join(timeout=5)
+    record.update(returncode=rc, wall_s=time.time() - t0)
+    _write_json(run_dir / "run.json", record)
+    if rc != 0 or stalled:
+        raise RunError("scour run failed: " + _explain_failure(rc, "".join(lines), run_dir, stalled))
+    return record
+
+
+def _yadeimport_link() -> None:
+    """`from yadeimport import *` imports YADE from a plain script (spec 6)."""
+    d = BUILD / "yadeimport"
+    d.mkdir(parents=True, exist_ok=True)
+    link = d / "yadeimport.py"
+    if not link.exists():
+        link.symlink_to("/usr/bin/yade-double")   # double only: the wire is MPI_DOUBLE
+
+
+def _write_json(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(json.dumps(data, indent=2, default=str))
+    tmp.replace(path)

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Python dependencies for Debian's /usr/bin/python3 (the interpreter YADE runs on).
+# numpy and mpi4py come from Debian (they must match YADE's build); the rest from PyPI.
+set -euo pipefail
+PY=/usr/bin/python3
+need=()
+for mod in PyFoam:PyFoam pyvista:pyvista pytest:pytest matplotlib:matplotlib; do
+    imp=${mod%%:*}; pkg=${mod##*:}
+    "$PY" -c "import $imp" 2>/dev/null || need+=("$pkg")
+done
+if [ "${#need[@]}" -gt 0 ]; then
+    echo "[install] pip install for $PY: ${need[*]}"
+    SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    $SUDO "$PY" -m pip install --quiet --break-system-packages \
+        --root-user-action=ignore "${need[@]}"
+else
+    echo "[install] Python packages present"
+fi

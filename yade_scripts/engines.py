@@ -1,0 +1,37 @@
+"""The DEM cycle as an engine list, in order, each engine labelled."""
+from yadeimport import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb,
+                        Bo1_Facet_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
+                        Ig2_Wall_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom,
+                        Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic,
+                        NewtonIntegrator, PyRunner)
+
+
+def dem_engines(case):
+    """Contacts and integration, without the coupling (used while grains settle)."""
+    return [
+        ForceResetter(label="reset"),
+        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()],
+                              label="collider"),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
+            [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
+            [Law2_ScGeom_ViscElPhys_Basic()],
+            label="contacts"),
+        # No numerical damping: dissipation is the dashpot's and the fluid's.
+        NewtonIntegrator(gravity=tuple(case["run"]["gravity_m_s2"]), damping=0.0,
+                         label="newton"),
+    ]
+
+
+def coupled_engines(case, foam_coupling, before_exchange, monitor, progress_s):
+    """Insert the coupling after the contacts, before the integrator.
+
+    before_exchange runs on exchange iterations just ahead of FoamCoupling, the
+    only moment the coupled id list may change (protocol spec 3.8).
+    """
+    N = case["coupling"]["dem_steps_per_exchange"]
+    eng = dem_engines(case)
+    guard = PyRunner(command=before_exchange, iterPeriod=N, initRun=False, label="guard")
+    mon = PyRunner(command=monitor, iterPeriod=N, initRun=True, label="monitor")
+    prog = PyRunner(command="progress()", realPeriod=progress_s, label="progress")
+    return eng[:3] + [guard, foam_coupling] + eng[3:] + [mon, prog]

@@ -1,0 +1,148 @@
+"""YADE side of a coupled run: build the scene of a case and exchange with scourFoam.
+
+Launched by `scour run` (scour/run.py), never by hand:
+
+    mpiexec --oversubscribe -n 1 /usr/bin/python3 -u yade_scripts/run_coupled.py \
+          : -n K scourFoam -case RUN/fluid [-parallel]
+
+The case comes from the resolved JSON named by $SCOUR_CASE (YADE's argparse eats
+command-line options). Output goes to $SCOUR_RUN_DIR/yade/. Wall time: seconds for
+the test cases; the DEM dominates for beds (see docs/).
+"""
+import json
+import math
+import os
+import sys
+import time
+import traceback
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from yadeimport import O, FoamCoupling, initMPI  # noqa: E402  (YADE via yade-double)
+
+CASE = json.load(open(os.environ["SCOUR_CASE"]))
+OUT = os.path.join(os.environ["SCOUR_RUN_DIR"], "yade")
+os.makedirs(OUT, exist_ok=True)
+
+initMPI()                     # the one collective split YADE takes part in (colour 2)
+from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up already
+
+import engines  # noqa: E402
+import scene    # noqa: E402
+
+C = CASE["coupling"]
+N = C["dem_steps_per_exchange"]
+DOMAIN = CASE["domain"]
+T0 = time.time()
+state = {"lost": set(), "traj": None, "t_coupling": 0.0}
+
+
+def log(msg):
+    print(f"[yade] {msg}", flush=True)
+
+
+def inside_fluid(pos, r=0.0):
+    return all(DOMAIN["min_m"][k] <= pos[k] <= DOMAIN["max_m"][k] for k in range(3))
+
+
+def guard():
+    """On exchange iterations: un-couple grains that left the fluid box."""
+    fc = O.engines[[e.label for e in O.engines].index("foam")]
+    for b in list(fc.getIdList()):
+        pos = O.bodies[b].state.pos
+        if not inside_fluid(pos) and b not in state["lost"]:
+            state["lost"].add(b)
+            log(f"WARNING body {b} left the fluid domain at ({pos[0]:.6g}, {pos[1]:.6g}, "
+                f"{pos[2]:.6g}) m at t = {O.time:.6g} s: removed from the coupling, "
+                f"it gets no fluid force")
+            fc.eraseId(b)
+    n = len(fc.getIdList())
+    if C["terminate_signal"] == "ten" and n == 10:
+        raise RuntimeError("10 coupled grains would read as killMPI()'s terminate signal "
+                           "in YADE 2023.02a; use coupling.terminate_signal = 'negative'")
+
+
+def monitor():
+    """After the exchange: record the probe grains (single-sphere scenes)."""
+    if state["traj"] is None:
+        return
+    t = O.time - state["t_coupling"]
+    for b in state["probes"]:
+        s = O.bodies[b].state
+        state["traj"].write(f"{t!r},{b},{s.pos[0]!r},{s.pos[1]!r},{s.pos[2]!r},"
+                            f"{s.vel[0]!r},{s.vel[1]!r},{s.vel[2]!r}\n")
+
+
+def progress():
+    t = O.time - state["t_coupling"]
+    end = CASE["run"]["end_time_s"]
+    wall = time.time() - T0
+    eta = wall / t * (end - t) if t > 0 else float("nan")
+    log(f"progress t = {t:.5g} / {end:.5g} s, wall {wall:.1f} s, ETA {eta:.1f} s, "
+        f"iter {O.iter}, coupled {len(fcp.getIdList())}")
+
+
+def main():
+    global fcp
+    O.reset()
+    O.dt = CASE["derived"]["dt_dem_s"]
+    ids = scene.build(CASE)
+    log(f"scene {CASE['scene']['kind']}: {len(ids)} coupled grains, dt_dem = {O.dt:.6g} s, "
+        f"{N} DEM steps per exchange")
+
+    settle = CASE["scene"]["settle_time_s"]
+    if settle > 0:
+        # DEM only; the fluid waits for the first exchange meanwhile.
+        O.engines = engines.dem_engines(CASE)
+        # A whole number of exchange intervals keeps O.iter % N == 0 aligned.
+        O.run(N * int(math.ceil(settle / O.dt / N)), True)
+        log(f"settled for {O.time:.4g} s (DEM only)")
+        for b in ids:
+            O.bodies[b].state.vel = (0, 0, 0)
+            O.bodies[b].state.angVel = (0, 0, 0)
+
+    fcp = FoamCoupling(label="foam")
+    fcp.getRank()
+    fcp.setNumParticles(len(ids))
+    fcp.setIdList(ids)
+    fcp.isGaussianInterp = (C["force_exchange"] == "gaussianSum")
+    O.engines = engines.coupled_engines(CASE, fcp, "guard()", "monitor()",
+                                        CASE["run"]["progress_interval_s"])
+    state["t_coupling"] = O.time
+    state["probes"] = ids[:1] if CASE["scene"]["kind"] != "floor_layer" else []
+    if state["probes"]:
+        state["traj"] = open(os.path.join(OUT, "trajectory.csv"), "w", buffering=1)
+        state["traj"].write("t_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n")
+
+    n_exchanges = int(round(CASE["run"]["end_time_s"] / C["dt_fluid_s"]))
+    O.run(n_exchanges * N, True)
+    progress()
+    if state["traj"] is not None:
+        state["traj"].close()
+    final = {"iterations": O.iter, "exchanges": n_exchanges, "lost_bodies": sorted(state["lost"]),
+             "foam_dt_s": fcp.foamDeltaT, "exchange_interval": fcp.dataExchangeInterval,
+             "wall_s": time.time() - T0,
+             "grains": [{"id": b, "pos": list(O.bodies[b].state.pos),
+                         "vel": list(O.bodies[b].state.vel)} for b in ids]}
+    tmp = os.path.join(OUT, "final.json.tmp")
+    json.dump(final, open(tmp, "w"), indent=1)
+    os.replace(tmp, os.path.join(OUT, "final.json"))
+    log(f"done: {n_exchanges} exchanges, interval {fcp.dataExchangeInterval}, "
+        f"wall {final['wall_s']:.1f} s")
+    return fcp
+
+
+if __name__ == "__main__":
+    try:
+        fc = main()
+    except BaseException:
+        traceback.print_exc()
+        log("ERROR: the YADE side failed; aborting the MPI job so the fluid does not wait")
+        sys.stdout.flush()
+        MPI.COMM_WORLD.Abort(3)
+    if C["terminate_signal"] == "ten":
+        fc.killMPI()                      # broadcasts 10, then MPI_Finalize
+    else:
+        import numpy as np
+        MPI.COMM_WORLD.Bcast(np.array([-1], dtype=np.intc), root=0)
+        MPI.Finalize()
+    log("finalised")

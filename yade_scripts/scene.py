@@ -1,0 +1,71 @@
+"""The DEM scene of a case: materials, grains and rigid boundaries.
+
+Grains are spring-dashpot spheres (YADE ViscElMat: contact time t_c and
+restitution e set k_n and c_n per contact). With added mass switched on the
+grain density is rho_p + C_m rho_f, the implicit half of the added-mass force;
+the fluid side returns -C_m rho_f V g so the weight stays rho_p V g.
+"""
+import math
+import random
+
+from yadeimport import O, ViscElMat, sphere, utils
+
+
+def grain_material(case):
+    g, c, f = case["grains"], case["coupling"], case["fluid"]
+    rho = g["rho_kg_m3"] + c["added_mass_coefficient"] * f["rho_kg_m3"]
+    mat = ViscElMat(density=rho, tc=g["contact_time_s"], en=g["restitution"],
+                    et=g["restitution"], frictionAngle=math.atan(g["friction"]),
+                    label="grains")
+    return O.materials.append(mat)
+
+
+def add_floor(case, mat):
+    z0 = case["domain"]["min_m"][2]
+    return O.bodies.append(utils.wall(z0, axis=2, sense=1, material=mat))
+
+
+def _diameter(case, rng):
+    g = case["grains"]
+    s = g["diameter_spread"]
+    return g["diameter_m"] * (1.0 + s * (2.0 * rng.random() - 1.0)) if s > 0 else g["diameter_m"]
+
+
+def single_sphere(case, mat):
+    s = case["scene"]
+    b = O.bodies.append(sphere(s["centre_m"], 0.5 * case["grains"]["diameter_m"], material=mat))
+    O.bodies[b].state.vel = s["velocity_m_s"]
+    return [b]
+
+
+def floor_layer(case, mat):
+    """A lattice of grains resting on the floor: counts (nx, ny, nz), centred in x, y."""
+    s, dom = case["scene"], case["domain"]
+    nx, ny, nz = s["layer_counts"]
+    d = case["grains"]["diameter_m"]
+    pitch = d * (1.0 + s["layer_gap_over_d"])
+    cx = 0.5 * (dom["min_m"][0] + dom["max_m"][0])
+    cy = 0.5 * (dom["min_m"][1] + dom["max_m"][1])
+    rng = random.Random(12345)
+    ids = []
+    for k in range(nz):
+        for j in range(ny):
+            for i in range(nx):
+                x = cx + (i - 0.5 * (nx - 1)) * pitch
+                y = cy + (j - 0.5 * (ny - 1)) * pitch
+                di = _diameter(case, rng)
+                z = dom["min_m"][2] + 0.5 * di + k * d
+                ids.append(O.bodies.append(sphere((x, y, z), 0.5 * di, material=mat)))
+    return ids
+
+
+BUILDERS = {"single_sphere": single_sphere, "floor_layer": floor_layer,
+            "leaving_grain": single_sphere}
+
+
+def build(case):
+    """Build the scene; returns the ids of the grains coupled to the fluid."""
+    mat = grain_material(case)
+    if case["scene"]["floor"]:
+        add_floor(case, mat)
+    return BUILDERS[case["scene"]["kind"]](case, mat)
