@@ -205,9 +205,13 @@ class Coupling(Section):
     added_mass_coefficient: float = si("1", 0.0, lo=0.0, hi=2.0,
                                        doc="C_m; 0 switches added mass off")
     pressure_force: bool = si("", True, doc="return -V grad(p) and the buoyancy")
-    undisturbed_correction: bool = si("", False,
-                                      doc="remove the grain's own Stokeslet from the "
-                                          "sampled velocity (kernel sampling only)")
+    undisturbed_correction: str = si("", "none", choices=("none", "steady", "history"),
+                                     doc="remove the grain's own disturbance from the sampled "
+                                         "velocity (kernel sampling only): its steady "
+                                         "regularised Stokeslet, or the unsteady response to "
+                                         "its force history")
+    history_length: int = si("1", 4000, lo=1, hi=10000000,
+                             doc="exchanges of force history kept per grain ('history')")
     rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
     force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
                              doc="YADE FoamCoupling isGaussianInterp False/True")
@@ -329,8 +333,9 @@ class Case:
                 f"(0, {self.run.cfl_max * dx / u:.4g}] s")
         if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
             raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
-        if c.undisturbed_correction and c.velocity_sampling != "kernel":
-            raise CaseError("coupling.undisturbed_correction = true needs coupling.velocity_sampling = 'kernel'")
+        if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
+            raise CaseError(f"coupling.undisturbed_correction = {c.undisturbed_correction!r} "
+                            f"needs coupling.velocity_sampling = 'kernel'")
         if c.terminate_signal == "ten" and self.n_grains == 10:
             raise CaseError("exactly 10 coupled grains reads as 'terminate' in YADE 2023.02a's "
                             "killMPI() protocol: use coupling.terminate_signal = 'negative' or "

@@ -94,7 +94,8 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "snGradSchemes": {"default": "corrected"},
     })
     # Tight tolerances: K = 1 and K = 2 fluid ranks must agree to 1e-6.
-    p_solver = {"solver": "PCG", "preconditioner": "DIC", "tolerance": 1e-12, "relTol": 0}
+    p_solver = {"solver": "GAMG", "smoother": "DICGaussSeidel", "tolerance": 1e-11,
+                "relTol": 0}
     u_solver = {"solver": "smoothSolver", "smoother": "symGaussSeidel",
                 "tolerance": 1e-13, "relTol": 0}
     _write(fluid_dir / "system/fvSolution", {
@@ -128,7 +129,8 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "epsMin": repr(c.eps_min),
         "addedMassCoefficient": repr(c.added_mass_coefficient),
         "pressureForce": "true" if c.pressure_force else "false",
-        "undisturbedCorrection": "true" if c.undisturbed_correction else "false",
+        "undisturbedCorrection": c.undisturbed_correction,
+        "historyLength": c.history_length,
         "rotationalDrag": "true" if c.rotational_drag else "false",
         "forceExchange": c.force_exchange,
         "terminateSignal": c.terminate_signal,

@@ -125,7 +125,8 @@ particleCoupling::particleCoupling
     epsMin_(0.3),
     Cm_(0),
     pressureForce_(true),
-    undisturbed_(false),
+    correction_(correction::none),
+    historyLength_(4000),
     rotationalDrag_(true),
     implicitDrag_(false),
     checkBalance_(true),
@@ -195,7 +196,13 @@ void particleCoupling::readSettings()
     epsMin_ = boundedEntry(d, "epsMin", 0, 1, true, true);
     Cm_ = boundedEntry(d, "addedMassCoefficient", 0, 2, false, false);
     pressureForce_ = d.get<bool>("pressureForce");
-    undisturbed_ = d.get<bool>("undisturbedCorrection");
+    const correction corrections[] =
+        {correction::none, correction::steady, correction::history};
+    correction_ = corrections
+    [
+        selectByName(d, "undisturbedCorrection", {"none", "steady", "history"})
+    ];
+    historyLength_ = label(boundedEntry(d, "historyLength", 1, 1e7, false, false));
     rotationalDrag_ = d.get<bool>("rotationalDrag");
     checkBalance_ = d.get<bool>("checkMomentumBalance");
     implicitDrag_ =
@@ -205,7 +212,7 @@ void particleCoupling::readSettings()
         FatalIOErrorInFunction(d)
             << "velocitySampling kernel needs voidFraction kernel" << exit(FatalIOError);
     }
-    if (undisturbed_ && sampling_ != sampling::kernel)
+    if (correction_ != correction::none && sampling_ != sampling::kernel)
     {
         FatalIOErrorInFunction(d)
             << "undisturbedCorrection needs velocitySampling kernel" << exit(FatalIOError);
@@ -470,8 +477,13 @@ void particleCoupling::computeForces()
         const scalar eps = max(eS[i], epsMin_);
         const vector w = uS[i] - v;
 
-        scalar K = drag_->coeff(d, mag(w), eps, nu, rho);
-        if (undisturbed_)
+        vector wU = w;
+        if (correction_ == correction::history)
+        {
+            wU = w - selfVelocity(i);
+        }
+        scalar K = drag_->coeff(d, mag(wU), eps, nu, rho);
+        if (correction_ == correction::steady)
         {
             // The sampled velocity holds the grain's own regularised
             // Stokeslet, -F/(6 pi mu sigma sqrt(pi)) for a Gaussian of std
@@ -482,7 +494,7 @@ void particleCoupling::computeForces()
         }
         K_[i] = K;
         epsAt_[i] = eps;
-        Fdrag_[i] = K*w;
+        Fdrag_[i] = K*wU;
         if (pressureForce_)
         {
             // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
@@ -637,6 +649,82 @@ void particleCoupling::reportLost() const
 }
 
 
+void particleCoupling::matchHistory()
+{
+    // YADE sends no ids: grain i of this exchange continues grain j of the
+    // last one if it sits where j's velocity took it. insertBodyId appends and
+    // eraseId shifts later entries down one, so j in {i, i+1, i-1} is tried.
+    const label n = exchange_->size();
+    const scalar dt = mesh_.time().deltaTValue();
+    List<DynamicList<vector>> hist(n);
+    boolList trunc(n, false);
+    for (label i = 0; i < n; ++i)
+    {
+        const point x = exchange_->position(i);
+        const scalar tol = 0.25*exchange_->radius(i);
+        for (const label j : {i, i + 1, i - 1})
+        {
+            if (j >= 0 && j < prevPos_.size()
+             && mag(x - prevPos_[j] - dt*prevVel_[j]) < tol)
+            {
+                hist[i].transfer(hist_[j]);
+                trunc[i] = histTruncated_[j];
+                break;
+            }
+        }
+    }
+    hist_.transfer(hist);
+    histTruncated_.transfer(trunc);
+}
+
+
+vector particleCoupling::selfVelocity(const label i) const
+{
+    // u_self = -(2/3)/rho (4 pi)^-3/2 sum_m F_m int (sigma^2 + nu tau)^-3/2 dtau
+    // over the interval each past force acted (m = 0: the latest).
+    const DynamicList<vector>& h = hist_[i];
+    const scalar nu = nu_.value();
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar s2 = sqr(sigma_[i]);
+    const label M = h.size();
+    vector sum(Zero);
+    scalar lagged = 1/sqrt(s2);
+    for (label m = 0; m < M; ++m)
+    {
+        const scalar next = 1/sqrt(s2 + nu*(m + 1)*dt);
+        sum += (lagged - next)*h[M - 1 - m];
+        lagged = next;
+    }
+    if (M > 0 && histTruncated_[i])
+    {
+        sum += lagged*h[0];     // forces older than the kept ones: as the oldest
+    }
+    const scalar c = 2.0/3.0/rhoF_*pow(4*pi, -1.5)*2/nu;
+    return -c*sum;
+}
+
+
+void particleCoupling::recordHistory()
+{
+    const label n = exchange_->size();
+    prevPos_.setSize(n);
+    prevVel_.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        prevPos_[i] = exchange_->position(i);
+        prevVel_[i] = exchange_->velocity(i);
+        DynamicList<vector>& h = hist_[i];
+        h.append(coupledForce_[i]);
+        if (h.size() >= 2*historyLength_)
+        {
+            // Drop the oldest half at once: amortised O(1) per exchange
+            h = SubList<vector>(h, historyLength_, h.size() - historyLength_);
+            histTruncated_[i] = true;
+        }
+    }
+}
+
+
 void particleCoupling::writeParticles() const
 {
     // Every rank contributes its owned grains; the master writes one file.
@@ -697,6 +785,10 @@ bool particleCoupling::exchange()
     exchange_->receiveParticles();
 
     locate();
+    if (correction_ == correction::history)
+    {
+        matchHistory();
+    }
     mapGrains();
     updateVoidFraction();
     computeForces();
@@ -718,6 +810,10 @@ bool particleCoupling::exchange()
         }
     }
 
+    if (correction_ == correction::history)
+    {
+        recordHistory();
+    }
     spreadSources();
     checkMomentumBalance();
     if (mesh_.time().writeTime())

@@ -12,13 +12,22 @@ Description
                      Gaussian of std sigma = max(a dx, b d) ("kernel"), the
                      weights spanning processor boundaries
       voidFraction   eps_c = max(1 - sum_i w_ic V_i / V_c, eps_min)
-      sample         fluid velocity, eps, grad p, DU/Dt, vorticity at grains
+      sample         fluid velocity, eps, grad p, DU/Dt, vorticity at grains;
+                     optionally minus the grain's own disturbance (below)
       forces         F_i = F_drag + F_pressure + F_buoyancy + F_addedMass,
                      T_i = pi mu d^3 (omega_f - omega_p)
       sources        the reaction of the coupled part (drag + added mass on
                      the fluid's acceleration) spread with the same weights:
                      f_c = -sum_i w_ic F_c,i / (rho V_c)  (m/s2), explicit, or
                      with the drag part as an implicit coefficient
+
+    Undisturbed velocity: a grain comparable to a cell sees its own wake in
+    the sampled velocity. For a Gaussian force of std sigma and the same
+    Gaussian average, the unsteady Stokes response to an impulse P after a lag
+    tau is (2/3) P/rho (4 pi (sigma^2 + nu tau))^-3/2 (momentum diffuses as
+    heat; the solenoidal part at the centre is 2/3). "history" sums this over
+    the grain's past forces; its steady limit F/(6 pi mu sigma sqrt(pi)) is
+    Maxey & Patel's (2001) and is what "steady" removes.
 
     Model A of the volume-averaged equations: the fluid carries eps grad(p),
     so the pressure part of the interaction is not a source term. Forces are
@@ -48,6 +57,7 @@ public:
 
     enum class mapping { centroid, kernel };
     enum class sampling { cell, cellPoint, kernel };
+    enum class correction { none, steady, history };
 
 private:
 
@@ -76,7 +86,8 @@ private:
         scalar epsMin_;
         scalar Cm_;
         bool pressureForce_;
-        bool undisturbed_;
+        correction correction_;
+        label historyLength_;       //!< exchanges kept per grain (history)
         bool rotationalDrag_;
         bool implicitDrag_;
         bool checkBalance_;
@@ -94,6 +105,11 @@ private:
         vectorList force_, torque_, coupledForce_;
         vectorList Fdrag_, Fpress_, Fbuoy_, Fam_;
         scalarList K_, epsAt_;
+        //- Past coupled forces per grain, oldest first (history correction),
+        //  kept on every rank, matched to the new indices by position
+        List<DynamicList<vector>> hist_;
+        boolList histTruncated_;
+        vectorList prevPos_, prevVel_;
         label nLost_;
         label nExchanges_;
         bool dtWarned_;
@@ -104,6 +120,9 @@ private:
 
         void readSettings();
         void locate();
+        void matchHistory();
+        vector selfVelocity(label i) const;
+        void recordHistory();
         void mapGrains();
         void updateVoidFraction();
         void computeForces();
