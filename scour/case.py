@@ -173,6 +173,9 @@ class Scene(Section):
                             doc="floor_layer: grains along x, y and layers in z")
     layer_gap_over_d: float = si("1", 0.05, lo=0.0, hi=10.0,
                                  doc="floor_layer: lateral gap between neighbours, over d")
+    lift_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                       doc="floor_layer: start the lattice this far above the floor "
+                           "(a settling cloud)")
     settle_time_s: float = si("s", 0.0, lo=0.0, hi=100.0,
                               doc="DEM-only time to let grains settle before coupling starts")
     floor: bool = si("", True, doc="a rigid floor at domain.min_m[2] in DEM")

@@ -161,6 +161,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
                             stderr=subprocess.STDOUT, text=True, start_new_session=True)
     last = [time.time()]
     lines: list = []
+    repeats = {"not found in FOAM": 0}
 
     def pump():
         with open(run_dir / "log.yade", "w") as log:
@@ -169,6 +170,11 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
                 log.flush()
                 lines.append(line)
                 last[0] = time.time()
+                if "not found in FOAM" in line:
+                    # YADE repeats this on every exchange: show it once
+                    repeats["not found in FOAM"] += 1
+                    if repeats["not found in FOAM"] > 1:
+                        continue
                 if echo and (line.startswith("[yade]") or "WARNING" in line
                              or "ERROR" in line or "Error" in line):
                     print(line, end="", flush=True)
@@ -190,7 +196,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
     record.update(returncode=rc, wall_s=time.time() - t0)
     _write_json(run_dir / "run.json", record)
     if rc != 0 or stalled:
-        raise RunError("scour run failed: " + _explain_failure(rc, "".join(lines), run_dir, stalled))
+        raise RunError("run failed: " + _explain_failure(rc, "".join(lines), run_dir, stalled))
     return record
 
 

@@ -40,16 +40,22 @@ def log(msg):
     print(f"[yade] {msg}", flush=True)
 
 
-def inside_fluid(pos, r=0.0):
-    return all(DOMAIN["min_m"][k] <= pos[k] <= DOMAIN["max_m"][k] for k in range(3))
+def inside_fluid(pos, margin=0.0):
+    return all(DOMAIN["min_m"][k] - margin <= pos[k] <= DOMAIN["max_m"][k] + margin
+               for k in range(3))
 
 
 def guard():
-    """On exchange iterations: un-couple grains that left the fluid box."""
-    fc = O.engines[[e.label for e in O.engines].index("foam")]
+    """On exchange iterations: un-couple grains that left the fluid box.
+
+    A grain within one diameter outside stays coupled: the fluid finds it
+    nowhere and returns no force (MPI_PROC_NULL owner, protocol spec 3.4).
+    """
+    fc = fcp
     for b in list(fc.getIdList()):
         pos = O.bodies[b].state.pos
-        if not inside_fluid(pos) and b not in state["lost"]:
+        margin = 2.0 * O.bodies[b].shape.radius
+        if not inside_fluid(pos, margin) and b not in state["lost"]:
             state["lost"].add(b)
             log(f"WARNING body {b} left the fluid domain at ({pos[0]:.6g}, {pos[1]:.6g}, "
                 f"{pos[2]:.6g}) m at t = {O.time:.6g} s: removed from the coupling, "
@@ -93,6 +99,12 @@ def main():
     if settle > 0:
         # DEM only; the fluid waits for the first exchange meanwhile.
         O.engines = engines.dem_engines(CASE)
+        # Settle under the submerged weight, so coupling starts in equilibrium.
+        rho_f = CASE["fluid"]["rho_kg_m3"]
+        rho_p = CASE["grains"]["rho_kg_m3"]
+        rho_yade = rho_p + C["added_mass_coefficient"] * rho_f
+        g = CASE["run"]["gravity_m_s2"]
+        O.engines[-1].gravity = tuple(gk * (rho_p - rho_f) / rho_yade for gk in g)
         # A whole number of exchange intervals keeps O.iter % N == 0 aligned.
         O.run(N * int(math.ceil(settle / O.dt / N)), True)
         log(f"settled for {O.time:.4g} s (DEM only)")

@@ -54,7 +54,7 @@ def floor_layer(case, mat):
                 x = cx + (i - 0.5 * (nx - 1)) * pitch
                 y = cy + (j - 0.5 * (ny - 1)) * pitch
                 di = _diameter(case, rng)
-                z = dom["min_m"][2] + 0.5 * di + k * d
+                z = dom["min_m"][2] + s["lift_m"] + 0.5 * di + k * pitch
                 ids.append(O.bodies.append(sphere((x, y, z), 0.5 * di, material=mat)))
     return ids
 

@@ -155,10 +155,10 @@ particleCoupling::particleCoupling
 
     if (checkBalance_ && Pstream::master())
     {
-        mkDir(mesh_.time().path()/"postProcessing");
+        mkDir(mesh_.time().globalPath()/"postProcessing");
         balanceFile_.reset
         (
-            new OFstream(mesh_.time().path()/"postProcessing"/"momentumBalance.dat")
+            new OFstream(mesh_.time().globalPath()/"postProcessing"/"momentumBalance.dat")
         );
         balanceFile_()
             << "# time_s n sumF_x sumF_y sumF_z sumSource_x sumSource_y"
@@ -744,7 +744,7 @@ void particleCoupling::writeParticles() const
     {
         return;
     }
-    const fileName dir(mesh_.time().path()/"postProcessing"/"particles");
+    const fileName dir(mesh_.time().globalPath()/"postProcessing"/"particles");
     mkDir(dir);
     OFstream os(dir/(mesh_.time().timeName() + ".csv"));
     os.precision(12);
@@ -791,6 +791,12 @@ bool particleCoupling::exchange()
     }
     mapGrains();
     updateVoidFraction();
+    if (nExchanges_ == 0)
+    {
+        // The grains were there before the fluid's first step: no d(eps)/dt
+        // from the switch from eps = 1 to the bed.
+        alpha_.oldTime() == alpha_;
+    }
     computeForces();
     exchange_->sendForces(force_, torque_);
 

@@ -1,0 +1,1 @@
+"""Post-processing of coupled runs: readers of the run directory's outputs."""

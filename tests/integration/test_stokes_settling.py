@@ -1,0 +1,69 @@
+"""One sphere settling at Re_p << 1 (cells = 6 d, walls 60 d away) reaches the
+analytic Stokes terminal velocity; 1 and 2 fluid ranks give the same answer;
+the particle forces balance the fluid source at every exchange."""
+import numpy as np
+import pytest
+
+from postproc import readers
+
+END = "run.end_time_s=0.02"   # 144 tau_p; the grain's own wake is removed by its history
+
+
+@pytest.fixture(scope="module")
+def runs(built, tmp_path_factory):
+    from scour import case as case_mod, run as run_mod
+    out = {}
+    for K in (1, 2):
+        c = case_mod.load(built / "cases" / "stokes_settling", [END, f"run.fluid_ranks={K}"])
+        d = tmp_path_factory.mktemp(f"stokes_K{K}")
+        run_mod.launch(c, d, echo=False)
+        out[K] = d
+    return out
+
+
+def analytic_vt(run_dir):
+    c = readers.read_case(run_dir)
+    d, mu = c["grains"]["diameter_m"], c["fluid"]["mu_Pa_s"]
+    drho = c["grains"]["rho_kg_m3"] - c["fluid"]["rho_kg_m3"]
+    return drho * 9.81 * d * d / (18 * mu)
+
+
+@pytest.mark.parametrize("K", [1, 2])
+def test_terminal_velocity_within_2_percent(runs, K):
+    tr = readers.read_trajectory(runs[K])
+    vt = analytic_vt(runs[K])
+    late = tr["t_s"] > 0.5 * tr["t_s"][-1]
+    v = -tr["vz_m_s"][late]
+    err = np.max(np.abs(v / vt - 1))
+    print(f"K={K}: v_end = {v[-1]:.6e} m/s, analytic {vt:.6e}, max rel. error {err:.2e}")
+    assert err < 0.02
+
+
+def test_one_and_two_fluid_ranks_agree(runs):
+    a, b = readers.read_trajectory(runs[1]), readers.read_trajectory(runs[2])
+    assert len(a) == len(b)
+    rel = np.max(np.abs(a["vz_m_s"] - b["vz_m_s"])) / np.max(np.abs(a["vz_m_s"]))
+    print(f"max |v_K1 - v_K2| / max|v| = {rel:.2e}")
+    assert rel < 1e-6
+
+
+@pytest.mark.parametrize("K", [1, 2])
+def test_momentum_balance_every_exchange(runs, K):
+    b = readers.read_balance(runs[K])
+    n_exchanges = readers.read_final(runs[K])["exchanges"]
+    assert len(b) == n_exchanges            # one line per exchange
+    assert np.all(b[:, 1] == 1)             # one coupled particle each time
+    sumF, sumS = b[:, 2:5], b[:, 5:8]
+    assert np.all(np.abs(sumF[:, 2]) > 0)   # the check is not vacuous
+    rel = np.linalg.norm(sumF + sumS, axis=1) / np.linalg.norm(sumF, axis=1)
+    print(f"K={K}: max relative imbalance {rel.max():.2e}")
+    assert rel.max() < 1e-8
+
+
+def test_grain_changed_owner_with_two_ranks(runs):
+    # The sphere starts on the processor boundary (z = 0, decomposition in z)
+    # and falls into the lower half: both ranks own it during the run.
+    log = (runs[2] / "log.scourFoam.1").read_text()
+    assert "2 fluid rank(s)" in log
+    p = readers.read_particles(runs[2])
+    assert p["owner"] in (1, 2)

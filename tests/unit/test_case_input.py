@@ -1,0 +1,88 @@
+"""Bad input is refused before launch, naming the parameter, value and range."""
+import subprocess
+import sys
+
+import pytest
+
+from scour import case as case_mod
+from conftest import ROOT
+
+STOKES = ROOT / "cases" / "stokes_settling"
+
+
+def load(*over, name=STOKES):
+    return case_mod.load(name, over)
+
+
+def test_shipped_cases_are_valid():
+    for d in sorted((ROOT / "cases").iterdir()):
+        if (d / "case.toml").exists():
+            load(name=d)
+
+
+@pytest.mark.parametrize("override, words", [
+    ("grains.diameter_m=-0.001", ["grains.diameter_m", "-0.001", "(0.0, 1.0]"]),
+    ("coupling.eps_min=0", ["coupling.eps_min", "0", "(0.0, 1.0)"]),
+    ("coupling.eps_min=1.0", ["coupling.eps_min", "1.0", "(0.0, 1.0)"]),
+    ("coupling.eps_min=1.5", ["coupling.eps_min", "1.5"]),
+    ("fluid.mu_Pa_s=0", ["fluid.mu_Pa_s", "(0.0, 1000.0]"]),
+    ("coupling.drag=\"Magic\"", ["coupling.drag", "Magic", "SchillerNaumann"]),
+])
+def test_out_of_range_is_named(override, words):
+    with pytest.raises(case_mod.CaseError) as e:
+        load(override)
+    for w in words:
+        assert w in str(e.value), (w, str(e.value))
+
+
+def test_dem_step_above_critical():
+    # contact time 1e-4 s -> critical step ~1.9e-5 s; 1.4e-5 s per exchange in 1 step is fine,
+    # 1e-4 s in 1 step is not
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.dt_fluid_s=1e-4", "coupling.dem_steps_per_exchange=1")
+    msg = str(e.value)
+    assert "DEM critical step" in msg and "dem_steps_per_exchange" in msg and "allowed range" in msg
+
+
+def test_cfd_step_too_large_for_coupling():
+    # tau_p of the 1 mm sphere in mu = 1 Pa s is 1.39e-4 s
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.dt_fluid_s=5e-4", "coupling.dem_steps_per_exchange=100")
+    msg = str(e.value)
+    assert "coupling.dt_fluid_s" in msg and "relaxation time" in msg and "0.0001389" in msg
+
+
+def test_cfl_refused_with_numbers():
+    with pytest.raises(case_mod.CaseError) as e:
+        load("scene.velocity_m_s=[0, 0, -300]")  # 300 m/s x 1.4e-5 s / 6 mm = 0.7
+    assert "Courant number" in str(e.value) and "run.cfl_max" in str(e.value)
+
+
+def test_unknown_key_and_section():
+    with pytest.raises(case_mod.CaseError, match="unknown key"):
+        load("grains.colour=1")
+    with pytest.raises(case_mod.CaseError, match="unknown section"):
+        case_mod.from_dict({"grain": {}})
+
+
+def test_ten_grains_with_killmpi_terminate_refused():
+    with pytest.raises(case_mod.CaseError, match="10 coupled grains"):
+        load("scene.kind=\"floor_layer\"", "scene.layer_counts=[10, 1, 1]",
+             "coupling.terminate_signal=\"ten\"", "scene.floor=true",
+             "domain.min_m=[-0.06, -0.06, -0.06]")
+
+
+def test_cli_refuses_before_launch(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "scour", "run", str(STOKES), "--out", str(tmp_path / "x"),
+                        "--set", "grains.diameter_m=-1e-3"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "grains.diameter_m = -0.001" in r.stderr
+    assert not (tmp_path / "x").exists()
+
+
+def test_resolved_case_roundtrip(tmp_path):
+    c = load()
+    case_mod.save_json(c, tmp_path / "case.json")
+    c2 = case_mod.load(tmp_path / "case.json")
+    assert c2 == c
+    assert abs(c.coupling.dt_dem_s * c.coupling.dem_steps_per_exchange / c.coupling.dt_fluid_s - 1) < 2e-9

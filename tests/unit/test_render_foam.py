@@ -1,0 +1,20 @@
+"""The OpenFOAM dictionaries carry the case's values (read back with PyFoam)."""
+from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+
+from scour import case as case_mod
+from scour import render_foam
+from conftest import ROOT
+
+
+def test_coupling_properties_from_case(tmp_path):
+    c = case_mod.load(ROOT / "cases" / "resting_bed", ["coupling.eps_min=0.35"])
+    render_foam.write_case(c, tmp_path)
+    cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
+    assert float(cp["epsMin"]) == 0.35
+    assert float(cp["rhoFluid"]) == c.fluid.rho_kg_m3
+    assert abs(float(cp["nu"]) - c.fluid.mu_Pa_s / c.fluid.rho_kg_m3) < 1e-18
+    assert cp["drag"] == "DiFelice"
+    ctrl = ParsedParameterFile(str(tmp_path / "system" / "controlDict"))
+    assert float(ctrl["deltaT"]) == c.coupling.dt_fluid_s
+    dec = ParsedParameterFile(str(tmp_path / "system" / "decomposeParDict"))
+    assert int(dec["numberOfSubdomains"]) == c.run.fluid_ranks
