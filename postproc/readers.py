@@ -59,12 +59,17 @@ def read_field(run_dir, name: str, time: str | None = None) -> np.ndarray:
     return np.concatenate(out)
 
 
-def read_particles(run_dir, time: str | None = None) -> np.ndarray:
-    """Per-grain fluid forces written by scourFoam at a write time (structured array)."""
+def particle_times(run_dir) -> list:
+    """Write times (names) of the per-grain force files, in order."""
     d = Path(run_dir) / "fluid" / "postProcessing" / "particles"
-    files = sorted(d.glob("*.csv"), key=lambda p: float(p.stem))
-    f = d / f"{time}.csv" if time else files[-1]
-    return np.genfromtxt(f, delimiter=",", names=True)
+    return [p.stem for p in sorted(d.glob("*.csv"), key=lambda p: float(p.stem))]
+
+
+def read_particles(run_dir, time: str | None = None) -> np.ndarray:
+    """Per-grain fluid forces written by scourFoam at a write time (default: the last)."""
+    d = Path(run_dir) / "fluid" / "postProcessing" / "particles"
+    name = time if time else particle_times(run_dir)[-1]
+    return np.genfromtxt(d / f"{name}.csv", delimiter=",", names=True)
 
 
 def read_balance(run_dir) -> np.ndarray:

@@ -16,3 +16,13 @@ if [ "${#need[@]}" -gt 0 ]; then
 else
     echo "[install] Python packages present"
 fi
+
+# The `scour` command (editable: it runs this checkout's code).
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
+if ! "$PY" -c "import scour, os, sys; sys.exit(os.path.dirname(os.path.realpath(scour.__file__)) != '$ROOT/scour')" 2>/dev/null \
+   || ! command -v scour >/dev/null; then
+    echo "[install] pip install -e $ROOT (the scour command)"
+    SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+    (cd /tmp && $SUDO "$PY" -m pip install --quiet --break-system-packages --root-user-action=ignore \
+        --no-build-isolation --no-deps -e "$ROOT")
+fi

@@ -125,8 +125,11 @@ def main():
         state["traj"] = open(os.path.join(OUT, "trajectory.csv"), "w", buffering=1)
         state["traj"].write("t_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n")
 
-    n_exchanges = int(round(CASE["run"]["end_time_s"] / C["dt_fluid_s"]))
-    O.run(n_exchanges * N, True)
+    # Exchanges at iterations 0, N, ..., n N: the last one hands the fluid the
+    # final grain state (it writes the per-grain forces at the end time).
+    n_steps = int(round(CASE["run"]["end_time_s"] / C["dt_fluid_s"]))
+    n_exchanges = n_steps + 1
+    O.run(n_steps * N + 1, True)
     progress()
     if state["traj"] is not None:
         state["traj"].close()

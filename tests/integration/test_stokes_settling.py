@@ -6,7 +6,11 @@ import pytest
 
 from postproc import readers
 
-END = "run.end_time_s=0.02"   # 144 tau_p; the grain's own wake is removed by its history
+# 144 tau_p; the grain's own wake is removed by its force history. It starts
+# 5 um above the processor boundary of the K = 2 decomposition (z = 0), so its
+# kernel spans both ranks and its owner changes from world rank 2 to 1.
+OVERRIDES = ["run.end_time_s=0.02", "run.write_interval_s=0.002",
+             "scene.centre_m=[0.0, 0.0, 5e-6]"]
 
 
 @pytest.fixture(scope="module")
@@ -14,7 +18,7 @@ def runs(built, tmp_path_factory):
     from scour import case as case_mod, run as run_mod
     out = {}
     for K in (1, 2):
-        c = case_mod.load(built / "cases" / "stokes_settling", [END, f"run.fluid_ranks={K}"])
+        c = case_mod.load(built / "cases" / "stokes_settling", OVERRIDES + [f"run.fluid_ranks={K}"])
         d = tmp_path_factory.mktemp(f"stokes_K{K}")
         run_mod.launch(c, d, echo=False)
         out[K] = d
@@ -54,16 +58,18 @@ def test_momentum_balance_every_exchange(runs, K):
     assert len(b) == n_exchanges            # one line per exchange
     assert np.all(b[:, 1] == 1)             # one coupled particle each time
     sumF, sumS = b[:, 2:5], b[:, 5:8]
-    assert np.all(np.abs(sumF[:, 2]) > 0)   # the check is not vacuous
-    rel = np.linalg.norm(sumF + sumS, axis=1) / np.linalg.norm(sumF, axis=1)
+    # released from rest: no force at the first exchange only (not vacuous)
+    assert np.all(np.abs(sumF[1:, 2]) > 0) and sumF[0, 2] == 0
+    rel = np.linalg.norm(sumF[1:] + sumS[1:], axis=1) / np.linalg.norm(sumF[1:], axis=1)
     print(f"K={K}: max relative imbalance {rel.max():.2e}")
     assert rel.max() < 1e-8
 
 
 def test_grain_changed_owner_with_two_ranks(runs):
-    # The sphere starts on the processor boundary (z = 0, decomposition in z)
-    # and falls into the lower half: both ranks own it during the run.
     log = (runs[2] / "log.scourFoam.1").read_text()
     assert "2 fluid rank(s)" in log
-    p = readers.read_particles(runs[2])
-    assert p["owner"] in (1, 2)
+    times = readers.particle_times(runs[2])
+    first, last = readers.read_particles(runs[2], times[0]), readers.read_particles(runs[2])
+    assert first["z_m"] > 0 and first["owner"] == 2
+    assert last["z_m"] < 0 and last["owner"] == 1
+    assert readers.read_particles(runs[1])["owner"] == 1

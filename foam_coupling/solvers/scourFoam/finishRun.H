@@ -1,5 +1,7 @@
-// Write the last state (also when YADE ended the run between write times)
-if (!runTime.writeTime())
+// YADE's last exchange carries its final state; the fluid then solved one
+// more step. Fields and grains of that exchange were written together if it
+// fell on a write time; otherwise keep the last solved state.
+if (coupling.enabled() && !coupling.lastExchangeWasWriteTime() && runTime.timeIndex() > 0)
 {
     runTime.writeNow();
 }

@@ -56,18 +56,22 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
-    // Coupled: YADE's terminate signal ends the loop, not endTime.
-    while (coupling.enabled() || runTime.loop())
+    while (true)
     {
         if (coupling.enabled())
         {
+            // Exchange at the start of the step, grains and fields both at
+            // t_k: receive grains, map them to cells, return forces, build
+            // the sources. YADE's terminate signal ends the loop, not endTime.
+            #include "couplingExchange.H"
+            if (!running) break;
             ++runTime;
         }
+        else if (!runTime.loop())
+        {
+            break;
+        }
         Info<< "Time = " << runTime.timeName() << nl << endl;
-
-        // Receive grains, map them to cells, return forces, build sources
-        #include "couplingExchange.H"
-        if (!running) break;
 
         #include "CourantNo.H"
 

@@ -133,6 +133,7 @@ particleCoupling::particleCoupling
     nLost_(0),
     nExchanges_(0),
     dtWarned_(false),
+    lastExchangeWrote_(false),
     maxBalanceError_(0)
 {
     readSettings();
@@ -822,7 +823,8 @@ bool particleCoupling::exchange()
     }
     spreadSources();
     checkMomentumBalance();
-    if (mesh_.time().writeTime())
+    lastExchangeWrote_ = mesh_.time().writeTime();
+    if (lastExchangeWrote_)
     {
         writeParticles();
     }

@@ -113,6 +113,7 @@ private:
         label nLost_;
         label nExchanges_;
         bool dtWarned_;
+        bool lastExchangeWrote_;
         scalar maxBalanceError_;
         autoPtr<OFstream> balanceFile_;
 
@@ -159,6 +160,9 @@ public:
     //- One exchange with YADE (S1-S6) and the source terms for this step.
     //  Returns false when YADE has ended the run.
     bool exchange();
+
+    //- Whether the last exchange fell on a write time (its grains written)
+    bool lastExchangeWasWriteTime() const { return lastExchangeWrote_; }
 
     //- Largest |sum F + integral source| / sum |F| seen so far
     scalar maxBalanceError() const { return maxBalanceError_; }
