@@ -19,7 +19,8 @@ fi
 
 # The `scour` command (editable: it runs this checkout's code).
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
-if ! "$PY" -c "import scour, os, sys; sys.exit(os.path.dirname(os.path.realpath(scour.__file__)) != '$ROOT/scour')" 2>/dev/null \
+# Checked from / so that the current directory's scour/ does not answer for it.
+if ! (cd / && "$PY" -c "import scour, os, sys; sys.exit(os.path.dirname(os.path.realpath(scour.__file__)) != '$ROOT/scour')") 2>/dev/null \
    || ! command -v scour >/dev/null; then
     echo "[install] pip install -e $ROOT (the scour command)"
     SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
