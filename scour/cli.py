@@ -44,7 +44,11 @@ def cmd_run(args) -> int:
     print(f"[scour] {c.name}: {c.n_grains} grains, {c.domain.n_cells} cells, "
           f"{c.run.fluid_ranks} fluid rank(s) -> {out}", flush=True)
     rec = run.launch(c, out)
-    print(f"[scour] done in {rec['wall_s']:.1f} s: {out}")
+    from postproc import export
+    summ = export.export(out)
+    print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  ({summ['grains']} grains, "
+          f"{summ['exchanges']} exchanges, momentum imbalance <= "
+          f"{summ['max_momentum_imbalance']:.1e}; ParaView: {out}/vtk/, {out}/fluid/fluid.foam)")
     return 0
 
 

@@ -14,6 +14,7 @@ import json
 import os
 import re
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -72,6 +73,15 @@ def _run_tool(args, cwd: Path, log: Path, env: dict) -> None:
 def prepare(case: case_mod.Case, run_dir: Path) -> Path:
     """Write the run directory and mesh the fluid case."""
     run_dir = Path(run_dir)
+    if run_dir.exists() and any(run_dir.iterdir()):
+        if not (run_dir / "case.json").exists():
+            raise RunError(f"{run_dir} exists and is not a run directory; choose another --out")
+        # A previous run of ours: start clean, so no stale time or processor
+        # directories mix with the new run's.
+        for name in ("fluid", "yade"):
+            shutil.rmtree(run_dir / name, ignore_errors=True)
+        for log in run_dir.glob("log.*"):
+            log.unlink()
     run_dir.mkdir(parents=True, exist_ok=True)
     case_mod.save_json(case, run_dir / "case.json")
     fluid = render_foam.write_case(case, run_dir / "fluid")

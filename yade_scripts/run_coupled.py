@@ -82,7 +82,7 @@ def progress():
     t = O.time - state["t_coupling"]
     end = CASE["run"]["end_time_s"]
     wall = time.time() - T0
-    eta = wall / t * (end - t) if t > 0 else float("nan")
+    eta = max(wall / t * (end - t), 0.0) if t > 0 else float("nan")
     log(f"progress t = {t:.5g} / {end:.5g} s, wall {wall:.1f} s, ETA {eta:.1f} s, "
         f"iter {O.iter}, coupled {len(fcp.getIdList())}")
 

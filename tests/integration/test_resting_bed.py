@@ -25,3 +25,16 @@ def test_force_is_buoyancy_and_fluid_at_rest(run_case):
     assert alpha.min() < 0.95 and alpha.max() == 1.0
     b = readers.read_balance(d)
     assert np.all(b[:, 1] == len(p))
+
+
+def test_paraview_export(run_case):
+    import pyvista as pv
+    from postproc import export
+    d = run_case("resting_bed", "run.write_interval_s=0.005")
+    s = export.export(d)
+    assert s["grains"] == 1024 and s["vtk_files"] == 2
+    cloud = pv.read(d / "vtk" / "grains_0.01.vtp")
+    assert cloud.n_points == 1024
+    assert np.allclose(cloud["F_N"][:, 2], 1000.0 * np.pi * cloud["diameter_m"] ** 3 / 6 * 9.81,
+                       rtol=1e-6)
+    assert (d / "fluid" / "fluid.foam").exists()

@@ -1,0 +1,54 @@
+"""ParaView-ready output of a run: grains as VTK point clouds, the fluid via its .foam file.
+
+    vtk/grains_<time>.vtp   one per particle write time: diameter, velocity and the
+                            fluid forces (drag, pressure, buoyancy, added mass, total)
+    fluid/fluid.foam        open it in ParaView for U, p, alpha (fluid fraction), fPart
+    summary.json            grains, exchanges, wall time, bed top, largest momentum imbalance
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from . import readers
+
+
+def grains_vtk(run_dir, time: str):
+    import pyvista as pv
+    p = readers.read_particles(run_dir, time)
+    pts = np.column_stack([p["x_m"], p["y_m"], p["z_m"]])
+    cloud = pv.PolyData(pts)
+    cloud["diameter_m"] = p["d_m"]
+    cloud["velocity_m_s"] = np.column_stack([p["vx_m_s"], p["vy_m_s"], p["vz_m_s"]])
+    cloud["eps"] = p["eps"]
+    for name in ("Fdrag", "Fpress", "Fbuoy", "Fam", "F"):
+        cloud[f"{name}_N"] = np.column_stack([p[f"{name}_x_N"], p[f"{name}_y_N"], p[f"{name}_z_N"]])
+    return cloud
+
+
+def export(run_dir) -> dict:
+    run_dir = Path(run_dir)
+    out = run_dir / "vtk"
+    out.mkdir(exist_ok=True)
+    times = readers.particle_times(run_dir)
+    for t in times:
+        grains_vtk(run_dir, t).save(out / f"grains_{t}.vtp")
+    (run_dir / "fluid" / "fluid.foam").touch()
+    final = readers.read_final(run_dir)
+    z = np.array([g["pos"][2] for g in final["grains"]]) if final["grains"] else np.zeros(0)
+    bal = readers.read_balance(run_dir)
+    summary = {
+        "grains": len(final["grains"]),
+        "exchanges": final["exchanges"],
+        "yade_wall_s": final["wall_s"],
+        "grain_top_z_m": float(z.max()) if z.size else None,
+        "grain_mean_z_m": float(z.mean()) if z.size else None,
+        "max_momentum_imbalance": float(bal[:, -1].max()) if bal.size else None,
+        "vtk_files": len(times),
+    }
+    tmp = run_dir / "summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2))
+    tmp.replace(run_dir / "summary.json")
+    return summary
