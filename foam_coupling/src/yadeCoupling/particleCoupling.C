@@ -657,7 +657,7 @@ void particleCoupling::matchHistory()
     // eraseId shifts later entries down one, so j in {i, i+1, i-1} is tried.
     const label n = exchange_->size();
     const scalar dt = mesh_.time().deltaTValue();
-    List<DynamicList<vector>> hist(n);
+    List<DynamicList<vector>> hist(n), histX(n);
     boolList trunc(n, false);
     for (label i = 0; i < n; ++i)
     {
@@ -669,39 +669,76 @@ void particleCoupling::matchHistory()
              && mag(x - prevPos_[j] - dt*prevVel_[j]) < tol)
             {
                 hist[i].transfer(hist_[j]);
+                histX[i].transfer(histX_[j]);
                 trunc[i] = histTruncated_[j];
                 break;
             }
         }
     }
     hist_.transfer(hist);
+    histX_.transfer(histX);
     histTruncated_.transfer(trunc);
+}
+
+
+vector particleCoupling::impulseResponse
+(
+    const vector& rv,
+    const scalar s2,
+    const vector& P
+)
+{
+    // u = (g - psi'/r) P + (psi'/r - psi'') (P.e) e, psi the potential of the
+    // Gaussian g of variance s2 (lap psi = g): the solenoidal part of the
+    // impulse, 2/3 g P at r = 0, the irrotational dipole far away.
+    const scalar r = mag(rv);
+    const scalar s = sqrt(s2);
+    const scalar g = pow(2*pi*s2, -1.5)*exp(-0.5*r*r/s2);
+    if (r < 1e-3*s)
+    {
+        return (2.0/3.0)*g*P;
+    }
+    const scalar q = r/(s*sqrt(2.0));
+    const scalar E = erf(q);
+    const scalar D = 2/sqrt(pi)*exp(-q*q)/(s*sqrt(2.0));   // dE/dr
+    const scalar fourPi = 4*pi;
+    const scalar A = g - (E/pow3(r) - D/sqr(r))/fourPi;
+    const scalar B = -(3*D/sqr(r) - 3*E/pow3(r) + D/s2)/fourPi;
+    const vector e = rv/r;
+    return A*P + B*(P & e)*e;
 }
 
 
 vector particleCoupling::selfVelocity(const label i) const
 {
-    // u_self = -(2/3)/rho (4 pi)^-3/2 sum_m F_m int (sigma^2 + nu tau)^-3/2 dtau
-    // over the interval each past force acted (m = 0: the latest).
+    // The fluid took -F_m over each past step m (m = 0: the latest) at x_m;
+    // its Gaussian-averaged response at the grain now, summed (midpoint lags).
     const DynamicList<vector>& h = hist_[i];
+    const DynamicList<vector>& hx = histX_[i];
+    const point x = exchange_->position(i);
     const scalar nu = nu_.value();
     const scalar dt = mesh_.time().deltaTValue();
-    const scalar s2 = sqr(sigma_[i]);
+    const scalar sig2 = sqr(sigma_[i]);
     const label M = h.size();
-    vector sum(Zero);
-    scalar lagged = 1/sqrt(s2);
+    vector u(Zero);
     for (label m = 0; m < M; ++m)
     {
-        const scalar next = 1/sqrt(s2 + nu*(m + 1)*dt);
-        sum += (lagged - next)*h[M - 1 - m];
-        lagged = next;
+        const label k = M - 1 - m;
+        const scalar s2 = 2*(sig2 + nu*(m + 0.5)*dt);
+        u += impulseResponse(x - hx[k], s2, -h[k]);
     }
+    u *= dt/rhoF_;
     if (M > 0 && histTruncated_[i])
     {
-        sum += lagged*h[0];     // forces older than the kept ones: as the oldest
+        // Forces older than the kept ones, taken as the oldest: the r = 0
+        // tail integral, attenuated by the oldest force's offset.
+        const scalar s2 = 2*(sig2 + nu*M*dt);
+        const vector r0 = impulseResponse(Zero, s2, -h[0]);
+        const vector rx = impulseResponse(x - hx[0], s2, -h[0]);
+        const scalar atten = mag(r0) > VSMALL ? min(mag(rx)/mag(r0), 1.0) : 0;
+        u += atten*(2.0/3.0)/rhoF_*pow(4*pi, -1.5)*2/nu/sqrt(sig2 + nu*M*dt)*(-h[0]);
     }
-    const scalar c = 2.0/3.0/rhoF_*pow(4*pi, -1.5)*2/nu;
-    return -c*sum;
+    return u;
 }
 
 
@@ -715,11 +752,18 @@ void particleCoupling::recordHistory()
         prevPos_[i] = exchange_->position(i);
         prevVel_[i] = exchange_->velocity(i);
         DynamicList<vector>& h = hist_[i];
+        DynamicList<vector>& hx = histX_[i];
         h.append(coupledForce_[i]);
+        hx.append(prevPos_[i]);
         if (h.size() >= 2*historyLength_)
         {
             // Drop the oldest half at once: amortised O(1) per exchange
-            h = SubList<vector>(h, historyLength_, h.size() - historyLength_);
+            // (copied out first: the sub-list points into h itself)
+            const label start = h.size() - historyLength_;
+            const List<vector> newest(SubList<vector>(h, historyLength_, start));
+            const List<vector> newestX(SubList<vector>(hx, historyLength_, start));
+            h = newest;
+            hx = newestX;
             histTruncated_[i] = true;
         }
     }

@@ -26,8 +26,10 @@ Description
     Gaussian average, the unsteady Stokes response to an impulse P after a lag
     tau is (2/3) P/rho (4 pi (sigma^2 + nu tau))^-3/2 (momentum diffuses as
     heat; the solenoidal part at the centre is 2/3). "history" sums this over
-    the grain's past forces; its steady limit F/(6 pi mu sigma sqrt(pi)) is
-    Maxey & Patel's (2001) and is what "steady" removes.
+    the grain's past forces, each at the offset between where it acted and
+    where the grain is now (a falling grain leaves its wake behind); at zero
+    offset its steady limit F/(6 pi mu sigma sqrt(pi)) is Maxey & Patel's
+    (2001), and that is what "steady" removes.
 
     Model A of the volume-averaged equations: the fluid carries eps grad(p),
     so the pressure part of the interaction is not a source term. Forces are
@@ -108,6 +110,7 @@ private:
         //- Past coupled forces per grain, oldest first (history correction),
         //  kept on every rank, matched to the new indices by position
         List<DynamicList<vector>> hist_;
+        List<DynamicList<vector>> histX_;   //!< where each past force acted
         boolList histTruncated_;
         vectorList prevPos_, prevVel_;
         label nLost_;
@@ -123,6 +126,10 @@ private:
         void locate();
         void matchHistory();
         vector selfVelocity(label i) const;
+
+        //- Gaussian-averaged velocity at offset r from a Gaussian impulse P
+        //  once both widths and the diffusion add up to variance s2 (solenoidal)
+        static vector impulseResponse(const vector& r, scalar s2, const vector& P);
         void recordHistory();
         void mapGrains();
         void updateVoidFraction();
