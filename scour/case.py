@@ -179,6 +179,10 @@ class Scene(Section):
     settle_time_s: float = si("s", 0.0, lo=0.0, hi=100.0,
                               doc="DEM-only time to let grains settle before coupling starts")
     floor: bool = si("", True, doc="a rigid floor at domain.min_m[2] in DEM")
+    expected_Re: float = si("1", 0.0, lo=0.0, hi=1.0e6,
+                            doc="the settling Reynolds number the source states (0: none); "
+                                "a derived Re far from it is refused (unit slips such as "
+                                "viscosity in mPa s)")
 
 
 @dataclass(frozen=True)
@@ -213,6 +217,12 @@ class Coupling(Section):
                                          "velocity (kernel sampling only): its steady "
                                          "regularised Stokeslet, or the unsteady response to "
                                          "its force history")
+    history_force: str = si("", "none", choices=("none", "MeiAdrian"),
+                            doc="unsteady (Basset) history force with Mei & Adrian's (1992) "
+                                "finite-Re kernel; needs undisturbed_correction = 'history'")
+    wall_lubrication_range: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                       doc="lubrication force of a grain closing on a wall "
+                                           "within this many diameters; 0 switches it off")
     history_length: int = si("1", 4000, lo=1, hi=10000000,
                              doc="exchanges of force history kept per grain ('history')")
     rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
@@ -277,6 +287,30 @@ class Case:
         return (self.grains.rho_kg_m3 - self.fluid.rho_kg_m3) * g * d * d / (18.0 * self.fluid.mu_Pa_s)
 
     @property
+    def terminal_velocity_m_s(self) -> float:
+        """Unbounded terminal velocity of the median grain with Schiller-Naumann drag
+        (fixed-point iteration of u = (rho_p - rho_f) g d^2 / (18 mu (1 + 0.15 Re^0.687)))."""
+        u = abs(self.stokes_velocity_m_s)
+        nu, d = self.fluid.nu_m2_s, self.grains.diameter_m
+        for _ in range(200):
+            re = u * d / nu
+            u_new = abs(self.stokes_velocity_m_s) / (1 + 0.15 * re ** 0.687)
+            if abs(u_new - u) < 1e-12 * max(u, 1e-30):
+                break
+            u = 0.5 * (u + u_new)
+        return u
+
+    @property
+    def settling_Re(self) -> float:
+        return self.fluid.rho_kg_m3 * self.terminal_velocity_m_s * self.grains.diameter_m / self.fluid.mu_Pa_s
+
+    @property
+    def stokes_number(self) -> float:
+        """St = rho_p u_T d / (9 mu) (ten Cate et al.'s definition)."""
+        return (self.grains.rho_kg_m3 * self.terminal_velocity_m_s * self.grains.diameter_m
+                / (9 * self.fluid.mu_Pa_s))
+
+    @property
     def dem_critical_step_s(self) -> float:
         """Stability limit of the explicit DEM step for the spring-dashpot contact.
 
@@ -306,6 +340,9 @@ class Case:
             "stokes_velocity_m_s": self.stokes_velocity_m_s,
             "dem_critical_step_s": self.dem_critical_step_s,
             "n_grains": self.n_grains,
+            "terminal_velocity_m_s": self.terminal_velocity_m_s,
+            "settling_Re": self.settling_Re,
+            "stokes_number": self.stokes_number,
             "cell_size_m": self.domain.cell_size_m,
         }
         return out
@@ -313,6 +350,14 @@ class Case:
     # ---- cross-parameter checks, all before launch -----------------------------
     def check(self) -> None:
         c, g = self.coupling, self.grains
+        # First: a unit slip in the fluid shows here before it upsets the time steps.
+        exp_re = self.scene.expected_Re
+        if exp_re > 0 and not (0.5 < self.settling_Re / exp_re < 2.0):
+            raise CaseError(
+                f"the derived settling Re = {self.settling_Re:.4g} (rho_f u_T d / mu with "
+                f"fluid.mu_Pa_s = {self.fluid.mu_Pa_s:g} Pa s) disagrees with "
+                f"scene.expected_Re = {exp_re:g}: check the viscosity unit (mPa s vs Pa s) "
+                f"and the densities; allowed: within a factor 2")
         if c.dt_dem_s > self.dem_critical_step_s:
             raise CaseError(
                 f"coupling.dt_fluid_s / coupling.dem_steps_per_exchange = {c.dt_dem_s:.4g} s "
@@ -339,6 +384,9 @@ class Case:
         if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
             raise CaseError(f"coupling.undisturbed_correction = {c.undisturbed_correction!r} "
                             f"needs coupling.velocity_sampling = 'kernel'")
+        if c.history_force != "none" and c.undisturbed_correction != "history":
+            raise CaseError(f"coupling.history_force = {c.history_force!r} needs "
+                            f"coupling.undisturbed_correction = 'history' (the undisturbed slip)")
         if c.terminate_signal == "ten" and self.n_grains == 10:
             raise CaseError("exactly 10 coupled grains reads as 'terminate' in YADE 2023.02a's "
                             "killMPI() protocol: use coupling.terminate_signal = 'negative' or "

@@ -33,7 +33,9 @@ def cmd_check(args) -> int:
     c = _load(args)
     print(f"case {c.name}: ok ({c.n_grains} grains, {c.domain.n_cells} cells, "
           f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
-          f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s)")
+          f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s; "
+          f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
+          f"St {c.stokes_number:.3g})")
     return 0
 
 
@@ -42,13 +44,22 @@ def cmd_run(args) -> int:
     c = _load(args)
     out = Path(args.out) if args.out else (Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     print(f"[scour] {c.name}: {c.n_grains} grains, {c.domain.n_cells} cells, "
-          f"{c.run.fluid_ranks} fluid rank(s) -> {out}", flush=True)
+          f"{c.run.fluid_ranks} fluid rank(s), grain Re {c.settling_Re:.3g}, "
+          f"St {c.stokes_number:.3g} -> {out}", flush=True)
     rec = run.launch(c, out)
     from postproc import export
     summ = export.export(out)
     print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  ({summ['grains']} grains, "
           f"{summ['exchanges']} exchanges, momentum imbalance <= "
           f"{summ['max_momentum_imbalance']:.1e}; ParaView: {out}/vtk/, {out}/fluid/fluid.foam)")
+    return 0
+
+
+def cmd_validate(args) -> int:
+    from . import validate_settling
+    out = Path(args.out or f"runs/validate-{args.what}")
+    validate_settling.main(args.case, out, args.set or [])
+    print(f"[validate] summary: {out}/summary.md")
     return 0
 
 
@@ -66,6 +77,13 @@ def main(argv=None) -> int:
         if name == "run":
             p.add_argument("--out", help="run directory (default runs/<case>-<time>)")
         p.set_defaults(fn=fn)
+    v = sub.add_parser("validate", help="run a validation against experiment")
+    v.add_argument("what", choices=["settling"], help="ten Cate et al. (2002) sphere settling")
+    v.add_argument("--case", default="all", choices=["E1", "E2", "E3", "E4", "all"])
+    v.add_argument("--out", help="output folder (default runs/validate-<what>)")
+    v.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="override a model setting for every case (repeatable)")
+    v.set_defaults(fn=cmd_validate)
     args = ap.parse_args(argv)
     from .run import RunError
     try:

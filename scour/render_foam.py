@@ -131,6 +131,8 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "pressureForce": "true" if c.pressure_force else "false",
         "undisturbedCorrection": c.undisturbed_correction,
         "historyLength": c.history_length,
+        "historyForce": c.history_force,
+        "wallLubricationRange": repr(c.wall_lubrication_range),
         "rotationalDrag": "true" if c.rotational_drag else "false",
         "forceExchange": c.force_exchange,
         "terminateSignal": c.terminate_signal,

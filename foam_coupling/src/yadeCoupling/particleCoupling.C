@@ -9,6 +9,7 @@
 #include "treeDataCell.H"
 #include "mathematicalConstants.H"
 #include "uniformDimensionedFields.H"
+#include "wallPolyPatch.H"
 
 namespace Foam
 {
@@ -130,6 +131,8 @@ particleCoupling::particleCoupling
     rotationalDrag_(true),
     implicitDrag_(false),
     checkBalance_(true),
+    historyForce_(false),
+    wallRange_(0),
     nLost_(0),
     nExchanges_(0),
     dtWarned_(false),
@@ -204,6 +207,14 @@ void particleCoupling::readSettings()
         selectByName(d, "undisturbedCorrection", {"none", "steady", "history"})
     ];
     historyLength_ = label(boundedEntry(d, "historyLength", 1, 1e7, false, false));
+    historyForce_ =
+        selectByName(d, "historyForce", {"none", "MeiAdrian"}) == 1;
+    if (historyForce_ && correction_ != correction::history)
+    {
+        FatalIOErrorInFunction(d)
+            << "historyForce MeiAdrian needs undisturbedCorrection history"
+            << exit(FatalIOError);
+    }
     rotationalDrag_ = d.get<bool>("rotationalDrag");
     checkBalance_ = d.get<bool>("checkMomentumBalance");
     implicitDrag_ =
@@ -218,7 +229,90 @@ void particleCoupling::readSettings()
         FatalIOErrorInFunction(d)
             << "undisturbedCorrection needs velocitySampling kernel" << exit(FatalIOError);
     }
+    wallRange_ = boundedEntry(d, "wallLubricationRange", 0, 10, false, false);
     drag_ = dragModel::New(d.get<word>("drag"), d);
+    if (wallRange_ > 0)
+    {
+        buildWallTree();
+    }
+}
+
+
+void particleCoupling::buildWallTree()
+{
+    DynamicList<label> faces;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            for (label f = 0; f < pp.size(); ++f)
+            {
+                faces.append(pp.start() + f);
+            }
+        }
+    }
+    treeBoundBox bb(mesh_.bounds());
+    bb.inflate(1e-4);
+    wallTree_.reset
+    (
+        new indexedOctree<treeDataFace>
+        (
+            treeDataFace(false, mesh_, labelList(faces)),
+            bb, 8, 10, 3.0
+        )
+    );
+}
+
+
+void particleCoupling::nearestWalls(scalarList& gap, vectorList& normal) const
+{
+    const label n = exchange_->size();
+    gap.setSize(n);
+    gap = GREAT;
+    normal.setSize(n);
+    normal = Zero;
+    scalarList local(n, GREAT);
+    vectorList localN(n, Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        if (exchange_->owner(i) < 0 || wallTree_->nodes().empty())
+        {
+            continue;
+        }
+        const point x = exchange_->position(i);
+        const scalar a = exchange_->radius(i);
+        const scalar reach = a + wallRange_*2*a;
+        const pointIndexHit hit = wallTree_->findNearest(x, sqr(reach));
+        if (hit.hit())
+        {
+            const vector r = x - hit.hitPoint();
+            const scalar dist = mag(r);
+            if (dist > VSMALL)
+            {
+                local[i] = dist - a;
+                localN[i] = r/dist;
+            }
+        }
+    }
+    gap = local;
+    if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(gap, minEqOp<scalar>());
+        Pstream::listCombineScatter(gap);
+    }
+    forAll(local, i)
+    {
+        if (local[i] < GREAT && local[i] == gap[i])
+        {
+            normal[i] = localN[i];
+        }
+    }
+    sumOverRanks(normal);
+    forAll(normal, i)
+    {
+        const scalar m = mag(normal[i]);
+        if (m > VSMALL) normal[i] /= m;
+    }
 }
 
 
@@ -463,7 +557,15 @@ void particleCoupling::computeForces()
     Fbuoy_.setSize(n);   Fbuoy_ = Zero;
     Fam_.setSize(n);     Fam_ = Zero;
     K_.setSize(n);       K_ = 0;
+    slip_.setSize(n);    slip_ = Zero;
     epsAt_.setSize(n);   epsAt_ = 0;
+
+    scalarList wallGap;
+    vectorList wallNormal;
+    if (wallRange_ > 0)
+    {
+        nearestWalls(wallGap, wallNormal);
+    }
 
     label nBad = 0;
     for (label i = 0; i < n; ++i)
@@ -496,6 +598,12 @@ void particleCoupling::computeForces()
         K_[i] = K;
         epsAt_[i] = eps;
         Fdrag_[i] = K*wU;
+        vector Fhist(Zero);
+        if (historyForce_)
+        {
+            slip_[i] = wU;
+            Fhist = historyForce(i, wU);
+        }
         if (pressureForce_)
         {
             // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
@@ -513,8 +621,22 @@ void particleCoupling::computeForces()
         {
             torque_[i] = pi*rho*nu*pow3(d)*(0.5*wS[i] - exchange_->omega(i));
         }
-        force_[i] = Fdrag_[i] + Fpress_[i] + Fbuoy_[i] + Fam_[i];
-        coupledForce_[i] = Fdrag_[i] + Cm_*rho*Vp*aS[i];
+        vector Fwall(Zero);
+        if (wallRange_ > 0 && wallGap[i] < wallRange_*d)
+        {
+            // Lubrication on the approach, gap floored at 1e-3 a (roughness)
+            const scalar a = 0.5*d;
+            const scalar h = max(wallGap[i], 1e-3*a);
+            const scalar vn = v & wallNormal[i];
+            if (vn < 0)
+            {
+                Fwall = -6*pi*rho*nu*a*a*vn*(1/h - 1/(wallRange_*d))*wallNormal[i];
+            }
+        }
+        // (history and wall forces are in the total, not in the drag column;
+        //  the wall force's reaction is the wall's, not the fluid's)
+        force_[i] = Fdrag_[i] + Fhist + Fwall + Fpress_[i] + Fbuoy_[i] + Fam_[i];
+        coupledForce_[i] = Fdrag_[i] + Fhist + Cm_*rho*Vp*aS[i];
 
         if (!std::isfinite(magSqr(force_[i])) || !std::isfinite(magSqr(torque_[i])))
         {
@@ -537,6 +659,10 @@ void particleCoupling::computeForces()
 
     // Non-owners need the grains' coupled force to spread it.
     sumOverRanks(coupledForce_);
+    if (historyForce_)
+    {
+        sumOverRanks(slip_);
+    }
     if (implicitDrag_)
     {
         sumOverRanks(K_);
@@ -657,7 +783,7 @@ void particleCoupling::matchHistory()
     // eraseId shifts later entries down one, so j in {i, i+1, i-1} is tried.
     const label n = exchange_->size();
     const scalar dt = mesh_.time().deltaTValue();
-    List<DynamicList<vector>> hist(n), histX(n);
+    List<DynamicList<vector>> hist(n), histX(n), histW(n);
     boolList trunc(n, false);
     for (label i = 0; i < n; ++i)
     {
@@ -670,6 +796,7 @@ void particleCoupling::matchHistory()
             {
                 hist[i].transfer(hist_[j]);
                 histX[i].transfer(histX_[j]);
+                histW[i].transfer(histW_[j]);
                 trunc[i] = histTruncated_[j];
                 break;
             }
@@ -677,6 +804,7 @@ void particleCoupling::matchHistory()
     }
     hist_.transfer(hist);
     histX_.transfer(histX);
+    histW_.transfer(histW);
     histTruncated_.transfer(trunc);
 }
 
@@ -742,6 +870,41 @@ vector particleCoupling::selfVelocity(const label i) const
 }
 
 
+vector particleCoupling::historyForce(const label i, const vector& slip) const
+{
+    // Sum over past steps of the slip change times the kernel integrated over
+    // the step: the Basset part exactly, sqrt(t) integrals, times the
+    // Mei-Adrian / Basset kernel ratio at the step's middle.
+    const DynamicList<vector>& hw = histW_[i];
+    const label M = hw.size();
+    const scalar nu = nu_.value();
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar d = 2*exchange_->radius(i);
+    const scalar w = mag(slip);
+    const scalar fH = 0.75 + 0.105*w*d/nu;
+    const scalar basset = d/(2*sqrt(pi*nu));        // K(t) = basset/sqrt(t), Re -> 0
+
+    vector F(Zero);
+    vector newer = slip;
+    for (label m = 0; m < M; ++m)
+    {
+        // change of slip over the step that ended m steps ago
+        const vector older = hw[M - 1 - m];
+        const vector dw = newer - older;
+        newer = older;
+        const scalar ta = m*dt, tb = (m + 1)*dt, tm = (m + 0.5)*dt;
+        const scalar KB = basset/sqrt(tm);
+        const scalar KMA = 1/sqr
+        (
+            pow(4*pi*nu*tm/sqr(d), 0.25)
+          + sqrt(pi*pow3(w)*sqr(tm)/(d*nu*pow3(fH)))
+        );
+        F += dw*(KMA/KB)*basset*2*(sqrt(tb) - sqrt(ta))/dt;
+    }
+    return 3*pi*rhoF_*nu*d*F;
+}
+
+
 void particleCoupling::recordHistory()
 {
     const label n = exchange_->size();
@@ -753,8 +916,10 @@ void particleCoupling::recordHistory()
         prevVel_[i] = exchange_->velocity(i);
         DynamicList<vector>& h = hist_[i];
         DynamicList<vector>& hx = histX_[i];
+        DynamicList<vector>& hw = histW_[i];
         h.append(coupledForce_[i]);
         hx.append(prevPos_[i]);
+        hw.append(slip_[i]);
         if (h.size() >= 2*historyLength_)
         {
             // Drop the oldest half at once: amortised O(1) per exchange
@@ -762,8 +927,10 @@ void particleCoupling::recordHistory()
             const label start = h.size() - historyLength_;
             const List<vector> newest(SubList<vector>(h, historyLength_, start));
             const List<vector> newestX(SubList<vector>(hx, historyLength_, start));
+            const List<vector> newestW(SubList<vector>(hw, historyLength_, start));
             h = newest;
             hx = newestX;
+            hw = newestW;
             histTruncated_[i] = true;
         }
     }

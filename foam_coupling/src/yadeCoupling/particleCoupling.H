@@ -31,6 +31,17 @@ Description
     offset its steady limit F/(6 pi mu sigma sqrt(pi)) is Maxey & Patel's
     (2001), and that is what "steady" removes.
 
+    History (Basset) force, with the finite-Re kernel of Mei & Adrian (1992):
+      F_B = 3 pi mu d int K(t - tau) d(u - v)/dtau dtau,
+      K(t) = [(4 pi nu t/d^2)^1/4 + (pi |u-v|^3 t^2/(d nu f_H^3))^1/2]^-2,
+      f_H = 0.75 + 0.105 Re; it needs the undisturbed slip, so the history
+    correction. Its reaction is spread into the fluid with the drag.
+
+    Wall lubrication (optional, wallLubricationRange = r > 0): a grain closing
+    on a wall at a gap h < r d gets F = -6 pi mu a^2 v_n (1/h - 1/(r d)) n, the
+    lubrication asymptote of Brenner's (1961) normal-approach drag, which
+    cells larger than the gap cannot resolve; its reaction is the wall's.
+
     Model A of the volume-averaged equations: the fluid carries eps grad(p),
     so the pressure part of the interaction is not a source term. Forces are
     SI (N, N m); OpenFOAM's kinematic p and nu are multiplied by rho_f.
@@ -47,6 +58,8 @@ SourceFiles
 #include "yadeExchange.H"
 #include "dragModel.H"
 #include "OFstream.H"
+#include "indexedOctree.H"
+#include "treeDataFace.H"
 
 namespace Foam
 {
@@ -111,6 +124,11 @@ private:
         //  kept on every rank, matched to the new indices by position
         List<DynamicList<vector>> hist_;
         List<DynamicList<vector>> histX_;   //!< where each past force acted
+        List<DynamicList<vector>> histW_;   //!< undisturbed slip u - v, m/s
+        vectorList slip_;                   //!< this exchange's slip (all ranks)
+        bool historyForce_;                 //!< Mei & Adrian (1992) history force
+        scalar wallRange_;                  //!< lubrication range over d (0: off)
+        autoPtr<indexedOctree<treeDataFace>> wallTree_;
         boolList histTruncated_;
         vectorList prevPos_, prevVel_;
         label nLost_;
@@ -126,6 +144,7 @@ private:
         void locate();
         void matchHistory();
         vector selfVelocity(label i) const;
+        vector historyForce(label i, const vector& slip) const;
 
         //- Gaussian-averaged velocity at offset r from a Gaussian impulse P
         //  once both widths and the diffusion add up to variance s2 (solenoidal)
@@ -137,6 +156,11 @@ private:
         void spreadSources();
         void checkMomentumBalance();
         void reportLost() const;
+        void buildWallTree();
+
+        //- Gap to the nearest wall face (m) and the unit normal from the
+        //  wall to each grain, over all fluid ranks (GREAT: none in range)
+        void nearestWalls(scalarList& gap, vectorList& normal) const;
         void writeParticles() const;
 
         //- Sum a flat list over the fluid ranks (no-op when serial)

@@ -1,0 +1,106 @@
+"""Single-sphere settling (ten Cate et al. 2002): trajectory, metrics, figure.
+
+Definitions (the same for every case and every solver):
+    gap/d          (z_centre - z_floor - d/2) / d
+    plateau        the largest downward speed before the gap falls below 0.5 d
+    arrival        the first time the gap falls below 0.02 d
+    gap RMS        RMS of gap/d(sim) - gap/d(exp) over the digitised points with
+                   0 <= t <= the experiment's last point (its arrival)
+"""
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import numpy as np
+
+DATA = Path(__file__).resolve().parent.parent / "cases" / "tencate2002" / "validation" / "data"
+
+
+def cases_table() -> dict:
+    """E1-E4 rows of the cases file: rho_f, mu_f (Pa s), u_inf, Re, St, u_max."""
+    lines = [ln for ln in (DATA / "tencate2002_cases.csv").read_text().splitlines()
+             if ln.strip() and not ln.startswith("#")]
+    out = {}
+    for row in csv.DictReader(lines):
+        out[row["case"]] = {k: (v if k == "case" else float(v)) for k, v in row.items()}
+    return out
+
+
+def experiment(case: str):
+    """(t, gap/d) and (t, u) digitised series, or None where not shipped (E2)."""
+    def read(name):
+        f = DATA / f"tencate2002_{case}_{name}.csv"
+        if not f.exists():
+            return None
+        lines = [ln for ln in f.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
+        a = np.genfromtxt(lines, delimiter=",", names=True)
+        return a[np.argsort(a["t_s"], kind="stable")]
+    return read("trajectory"), read("velocity")
+
+
+def trajectory(t, z_centre, w, d, z_floor=0.0) -> dict:
+    t, z, w = (np.asarray(a, float) for a in (t, z_centre, w))
+    return {"t_s": t, "z_centre_m": z, "gap_over_d": (z - z_floor - 0.5 * d) / d, "w_m_per_s": w}
+
+
+def metrics(traj: dict, case: str) -> dict:
+    tab = cases_table()[case]
+    t, gap, w = traj["t_s"], traj["gap_over_d"], traj["w_m_per_s"]
+    falling = gap > 0.5
+    plateau = float(np.max(-w[falling])) if falling.any() else float("nan")
+    arrived = np.nonzero(gap < 0.02)[0]
+    arrival = float(t[arrived[0]]) if arrived.size else None
+    umax = float(tab["umax_exp_m_s_derived"])
+    out = {"case": case, "plateau_velocity_m_s": plateau,
+           "plateau_rel_error": plateau / umax - 1, "umax_exp_m_s": umax,
+           "arrival_time_s": arrival, "gap_rms_error_d": None}
+    exp_traj, _ = experiment(case)
+    if exp_traj is not None:
+        sel = exp_traj["t_s"] >= 0
+        te, ge = exp_traj["t_s"][sel], exp_traj["gap_over_d"][sel]
+        gs = np.interp(te, t, gap)
+        out["gap_rms_error_d"] = float(np.sqrt(np.mean((gs - ge) ** 2)))
+    return out
+
+
+def write_csv(traj: dict, path: Path) -> None:
+    cols = ["t_s", "z_centre_m", "gap_over_d", "w_m_per_s"]
+    tmp = Path(str(path) + ".tmp")
+    with open(tmp, "w", newline="") as fh:
+        wr = csv.writer(fh)
+        wr.writerow(cols)
+        for row in zip(*(traj[c] for c in cols)):
+            wr.writerow([f"{v:.9g}" for v in row])
+    tmp.replace(path)
+
+
+def write_json(data: dict, path: Path) -> None:
+    tmp = Path(str(path) + ".tmp")
+    tmp.write_text(json.dumps(data, indent=2))
+    tmp.replace(path)
+
+
+def figure(trajs: dict, case: str, path: Path, title: str = "") -> None:
+    """Gap/d and w against t: the simulations in trajs (label -> traj) and the experiment."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    exp_traj, exp_vel = experiment(case)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    for label, tr in trajs.items():
+        a1.plot(tr["t_s"], tr["gap_over_d"], label=label)
+        a2.plot(tr["t_s"], tr["w_m_per_s"], label=label)
+    if exp_traj is not None:
+        a1.plot(exp_traj["t_s"], exp_traj["gap_over_d"], "ko", ms=4, label="ten Cate et al. 2002")
+    if exp_vel is not None:
+        a2.plot(exp_vel["t_s"], exp_vel["u_m_per_s"], "ko", ms=4, label="ten Cate et al. 2002")
+    a1.set(xlabel="t (s)", ylabel="gap / d", ylim=(0, 8.5))
+    a2.set(xlabel="t (s)", ylabel="w (m/s), negative down")
+    a1.legend(fontsize=8)
+    a2.legend(fontsize=8)
+    fig.suptitle(title or f"ten Cate {case}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

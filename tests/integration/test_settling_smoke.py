@@ -1,0 +1,28 @@
+"""ten Cate E4 on the coarse mesh for 0.3 s: the sphere accelerates like the
+experiment (the full four-case validation is `scour validate settling`)."""
+import numpy as np
+
+from postproc import readers, settling
+from scour import validate_settling
+
+
+def test_e4_acceleration_matches_experiment(run_case, tmp_path):
+    over = validate_settling.overrides("E4")
+    over = [o for o in over if not o.startswith(("run.end_time_s", "run.write_interval_s"))]
+    d = run_case("tencate2002", *over, "run.end_time_s=0.3", "run.write_interval_s=0.3")
+    tr = readers.read_trajectory(d)
+    _, vel = settling.experiment("E4")
+    for t in (0.15, 0.3):
+        w_sim = np.interp(t, tr["t_s"], tr["vz_m_s"])
+        w_exp = np.interp(t, vel["t_s"], vel["u_m_per_s"])
+        print(f"t = {t} s: w = {w_sim:.4f} m/s, experiment {w_exp:.4f} m/s")
+        assert abs(w_sim / w_exp - 1) < 0.10
+    # a 1000x viscosity slip would be refused, not run (see the unit tests)
+
+
+def test_viscosity_slip_is_refused():
+    import pytest
+    from scour import case as case_mod
+    over = validate_settling.overrides("E1")
+    with pytest.raises(case_mod.CaseError, match="derived settling Re"):
+        case_mod.load(validate_settling.CASE_DIR, over + ["fluid.mu_Pa_s=373"])
