@@ -7,10 +7,11 @@
 """
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
+
+from scour.atomic import write_json
 
 from . import readers
 
@@ -48,7 +49,5 @@ def export(run_dir) -> dict:
         "max_momentum_imbalance": float(bal[:, -1].max()) if bal.size else None,
         "vtk_files": len(times),
     }
-    tmp = run_dir / "summary.json.tmp"
-    tmp.write_text(json.dumps(summary, indent=2))
-    tmp.replace(run_dir / "summary.json")
+    write_json(run_dir / "summary.json", summary)
     return summary

@@ -10,20 +10,24 @@ Definitions (the same for every case and every solver):
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 import numpy as np
 
+from scour.atomic import write_text
+
 DATA = Path(__file__).resolve().parent.parent / "cases" / "tencate2002" / "validation" / "data"
+
+
+def _data_lines(path: Path) -> list:
+    """The header and rows of a data CSV, without its # provenance block."""
+    return [ln for ln in path.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
 
 
 def cases_table() -> dict:
     """E1-E4 rows of the cases file: rho_f, mu_f (Pa s), u_inf, Re, St, u_max."""
-    lines = [ln for ln in (DATA / "tencate2002_cases.csv").read_text().splitlines()
-             if ln.strip() and not ln.startswith("#")]
     out = {}
-    for row in csv.DictReader(lines):
+    for row in csv.DictReader(_data_lines(DATA / "tencate2002_cases.csv")):
         out[row["case"]] = {k: (v if k == "case" else float(v)) for k, v in row.items()}
     return out
 
@@ -34,8 +38,7 @@ def experiment(case: str):
         f = DATA / f"tencate2002_{case}_{name}.csv"
         if not f.exists():
             return None
-        lines = [ln for ln in f.read_text().splitlines() if ln.strip() and not ln.startswith("#")]
-        a = np.genfromtxt(lines, delimiter=",", names=True)
+        a = np.genfromtxt(_data_lines(f), delimiter=",", names=True)
         return a[np.argsort(a["t_s"], kind="stable")]
     return read("trajectory"), read("velocity")
 
@@ -67,19 +70,9 @@ def metrics(traj: dict, case: str) -> dict:
 
 def write_csv(traj: dict, path: Path) -> None:
     cols = ["t_s", "z_centre_m", "gap_over_d", "w_m_per_s"]
-    tmp = Path(str(path) + ".tmp")
-    with open(tmp, "w", newline="") as fh:
-        wr = csv.writer(fh)
-        wr.writerow(cols)
-        for row in zip(*(traj[c] for c in cols)):
-            wr.writerow([f"{v:.9g}" for v in row])
-    tmp.replace(path)
-
-
-def write_json(data: dict, path: Path) -> None:
-    tmp = Path(str(path) + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    tmp.replace(path)
+    rows = [",".join(cols)] + [",".join(f"{v:.9g}" for v in row)
+                               for row in zip(*(traj[c] for c in cols))]
+    write_text(path, "\n".join(rows) + "\n")
 
 
 def figure(trajs: dict, case: str, path: Path, title: str = "") -> None:

@@ -454,7 +454,5 @@ def load(path, overrides=()) -> Case:
 
 def save_json(case: Case, path) -> None:
     """Write the resolved case atomically (YADE and post-processing read it)."""
-    path = Path(path)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(case.as_dict(), indent=2, sort_keys=True))
-    tmp.replace(path)
+    from .atomic import write_json
+    write_json(path, case.as_dict(), sort_keys=True)

@@ -10,6 +10,7 @@ from pathlib import Path
 from PyFoam.Basics.DataStructures import DictProxy, Field, Vector
 from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
 
+from .atomic import write_text
 from .case import Case
 
 
@@ -26,10 +27,8 @@ def _write(path: Path, entries: dict, cls: str = "dictionary", location: str = "
     if location:
         header["location"] = f'"{location}"'
     text = str(FoamFileGenerator(_dict(entries), header=header))
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("// Written by scour.render_foam from the case description; do not edit.\n"
-                   + text)
-    tmp.replace(path)
+    write_text(path, "// Written by scour.render_foam from the case description; do not edit.\n"
+               + text)
 
 
 def _vec(v) -> Vector:

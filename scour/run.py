@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from . import case as case_mod
+from .atomic import write_json
 from . import render_foam
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -164,7 +165,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
     _yadeimport_link()
     record = {"command": cmd, "fluid_ranks": case.run.fluid_ranks,
               "started": time.strftime("%Y-%m-%dT%H:%M:%S"), **_versions()}
-    _write_json(run_dir / "run.json", record)
+    write_json(run_dir / "run.json", record, default=str)
 
     t0 = time.time()
     proc = subprocess.Popen(cmd, cwd=run_dir, env=env, stdout=subprocess.PIPE,
@@ -204,7 +205,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True) -> dict:
     rc = proc.wait()
     reader.join(timeout=5)
     record.update(returncode=rc, wall_s=time.time() - t0)
-    _write_json(run_dir / "run.json", record)
+    write_json(run_dir / "run.json", record, default=str)
     if rc != 0 or stalled:
         raise RunError("run failed: " + _explain_failure(rc, "".join(lines), run_dir, stalled))
     return record
@@ -217,9 +218,3 @@ def _yadeimport_link() -> None:
     link = d / "yadeimport.py"
     if not link.exists():
         link.symlink_to("/usr/bin/yade-double")   # double only: the wire is MPI_DOUBLE
-
-
-def _write_json(path: Path, data: dict) -> None:
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(json.dumps(data, indent=2, default=str))
-    tmp.replace(path)

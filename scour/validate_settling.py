@@ -19,6 +19,7 @@ from postproc import readers, settling
 
 from . import case as case_mod
 from . import run as run_mod
+from .atomic import write_json
 
 ROOT = Path(__file__).resolve().parent.parent
 CASE_DIR = ROOT / "cases" / "tencate2002"
@@ -28,7 +29,8 @@ CASES = ("E1", "E2", "E3", "E4")
 def overrides(name: str) -> list:
     tab = settling.cases_table()[name]
     # Long enough to reach the floor at 0.9 of the measured maximum, plus the landing
-    fall_m = 0.1275 - 0.0075
+    base = case_mod.load(CASE_DIR)
+    fall_m = base.scene.centre_m[2] - 0.5 * base.grains.diameter_m - base.domain.min_m[2]
     end = round(fall_m / (0.9 * tab["umax_exp_m_s_derived"]) + 0.4, 1)
     return [f"fluid.rho_kg_m3={tab['rho_f_kg_m3']}", f"fluid.mu_Pa_s={tab['mu_f_Pa_s']}",
             f"scene.expected_Re={tab['Re']}", f"run.end_time_s={end}",
@@ -49,7 +51,7 @@ def run_case(name: str, out: Path, extra=(), echo=False) -> dict:
     m.update(wall_s=wall, cells=c.domain.n_cells, fluid_ranks=c.run.fluid_ranks,
              dt_s=c.coupling.dt_fluid_s, coupling_interval=c.coupling.dem_steps_per_exchange)
     settling.write_csv(traj, out / "trajectory.csv")
-    settling.write_json(m, out / "metrics.json")
+    write_json(out / "metrics.json", m)
     settling.figure({f"scourFoam ({c.domain.n_cells} cells)": traj}, name,
                     out / f"settling_{name}.png")
     return m

@@ -5,7 +5,7 @@
 set -euo pipefail
 
 PKGS=(yade openfoam libopenmpi-dev openmpi-bin python3-mpi4py python3-numpy
-      python3-pip python3-venv build-essential flex bison dpkg-dev
+      python3-pip python3-setuptools python3-venv build-essential flex bison dpkg-dev
       libscotch-dev libptscotch-dev zlib1g-dev libfftw3-dev libboost-system-dev)
 
 missing=()

@@ -27,6 +27,7 @@ initMPI()                     # the one collective split YADE takes part in (col
 from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up already
 
 import engines  # noqa: E402
+from scour.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
 import scene    # noqa: E402
 
 C = CASE["coupling"]
@@ -51,8 +52,7 @@ def guard():
     A grain within one diameter outside stays coupled: the fluid finds it
     nowhere and returns no force (MPI_PROC_NULL owner, protocol spec 3.4).
     """
-    fc = fcp
-    for b in list(fc.getIdList()):
+    for b in list(fcp.getIdList()):
         pos = O.bodies[b].state.pos
         margin = 2.0 * O.bodies[b].shape.radius
         if not inside_fluid(pos, margin) and b not in state["lost"]:
@@ -60,8 +60,8 @@ def guard():
             log(f"WARNING body {b} left the fluid domain at ({pos[0]:.6g}, {pos[1]:.6g}, "
                 f"{pos[2]:.6g}) m at t = {O.time:.6g} s: removed from the coupling, "
                 f"it gets no fluid force")
-            fc.eraseId(b)
-    n = len(fc.getIdList())
+            fcp.eraseId(b)
+    n = len(fcp.getIdList())
     if C["terminate_signal"] == "ten" and n == 10:
         raise RuntimeError("10 coupled grains would read as killMPI()'s terminate signal "
                            "in YADE 2023.02a; use coupling.terminate_signal = 'negative'")
@@ -138,9 +138,7 @@ def main():
              "wall_s": time.time() - T0,
              "grains": [{"id": b, "pos": list(O.bodies[b].state.pos),
                          "vel": list(O.bodies[b].state.vel)} for b in ids]}
-    tmp = os.path.join(OUT, "final.json.tmp")
-    json.dump(final, open(tmp, "w"), indent=1)
-    os.replace(tmp, os.path.join(OUT, "final.json"))
+    write_json(os.path.join(OUT, "final.json"), final)
     log(f"done: {n_exchanges} exchanges, interval {fcp.dataExchangeInterval}, "
         f"wall {final['wall_s']:.1f} s")
     return fcp

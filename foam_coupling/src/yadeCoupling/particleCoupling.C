@@ -484,7 +484,6 @@ void particleCoupling::updateVoidFraction()
 void particleCoupling::computeForces()
 {
     const label n = exchange_->size();
-    const scalarField& V = mesh_.V();
     const scalar rho = rhoF_;
     const scalar nu = nu_.value();
 
@@ -668,7 +667,6 @@ void particleCoupling::computeForces()
         sumOverRanks(K_);
         sumOverRanks(Fdrag_);
     }
-    (void)V;
 }
 
 

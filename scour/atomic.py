@@ -1,0 +1,18 @@
+"""Atomic file writes (stdlib only; YADE's Python imports it too): a crash mid-write
+leaves the previous file, never half of a new one."""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+
+def write_text(path, text: str) -> None:
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def write_json(path, data, **kw) -> None:
+    write_text(path, json.dumps(data, indent=2, **kw))
