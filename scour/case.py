@@ -233,6 +233,11 @@ class Scene(Section):
                                doc="sand_bed: grains deeper than this below the bed surface "
                                    "are fixed and not coupled (0: none fixed)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
+    bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
+                          doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "
+                              "the bed, cutting the pile out, instead of depositing the whole "
+                              "bed ([0, 0]: whole bed). For beds too large to deposit here; "
+                              "the seams are wall-flat planes every tile")
     spinup_time_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
                               doc="sand_bed: coupled time with the grains held fixed, so the "
                                   "current develops over the bed before it can move grains "
@@ -309,6 +314,9 @@ class Run(Section):
     end_time_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
                            doc="simulated time of the coupled run")
     fluid_ranks: int = si("1", 1, lo=1, hi=4096, doc="OpenFOAM ranks K")
+    yade_threads: int = si("1", 1, lo=1, hi=1024,
+                           doc="OpenMP threads of the YADE process (yade -j): the deposition "
+                               "and the coupled run's DEM")
     write_interval_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
                                  doc="field and particle-force output interval")
     progress_interval_s: float = si("s", 5.0, lo=0.1, hi=3600.0,
@@ -323,6 +331,14 @@ class Run(Section):
                              "unintended full-scale run)")
     cfl_max: float = si("1", 0.5, lo=0.0, hi=1.0, lo_open=True,
                         doc="largest Courant number the PISO scheme is run at")
+    allow_unstable: bool = si("", False,
+                              doc="expert: the stability refusals (DEM step, CFD step vs "
+                                  "tau_p, Courant, cell/grain volume; scour/guards.py) only "
+                                  "warn; for tests that provoke a blow-up on purpose")
+    blowup_velocity_factor: float = si("1", 20.0, lo=1.0, hi=1.0e6,
+                                       doc="stop the run when a grain or fluid cell is faster "
+                                           "than this times the case's velocity scale "
+                                           "(guards.velocity_limit_m_s)")
 
 
 SECTIONS = {"fluid": Fluid, "grains": Grains, "domain": Domain, "pile": Pile, "flow": Flow,
@@ -445,6 +461,12 @@ class Case:
         return int(0.6 * vol / (math.pi / 6 * mean_d3))
 
     @property
+    def blowup_velocity_m_s(self) -> float:
+        """Run-time blow-up bound on grain and fluid speeds (scour/guards.py)."""
+        from . import guards
+        return guards.velocity_limit_m_s(self)
+
+    @property
     def fluid_only(self) -> bool:
         """No grains: the solver runs alone (no YADE process, no MPI peer)."""
         return self.scene.kind == "none"
@@ -475,6 +497,7 @@ class Case:
             "settling_Re": self.settling_Re,
             "stokes_number": self.stokes_number,
             "cell_size_m": self.domain.cell_size_m,
+            "blowup_velocity_m_s": self.blowup_velocity_m_s,
         }
         return out
 
@@ -494,21 +517,10 @@ class Case:
                 f"and the densities; allowed: within a factor 2")
         if self.scene.kind == "sand_bed":   # geometry and grain size before the steps
             self._check_sand_bed()
-        if c.dt_dem_s > self.dem_critical_step_s:
-            raise CaseError(
-                f"coupling.dt_fluid_s / coupling.dem_steps_per_exchange = {c.dt_dem_s:.4g} s "
-                f"(the DEM step) is above the DEM critical step {self.dem_critical_step_s:.4g} s "
-                f"(0.3 * 2/omega_n for grains.contact_time_s = {g.contact_time_s:g} s): allowed "
-                f"range (0, {self.dem_critical_step_s:.4g}] s; raise "
-                f"coupling.dem_steps_per_exchange or grains.contact_time_s")
-        tau = self.particle_relaxation_time_s
-        if c.dt_fluid_s > tau:
-            raise CaseError(
-                f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the explicit, "
-                f"lagged coupling: it must not exceed the particle relaxation time "
-                f"tau_p = {tau:.4g} s; allowed range (0, {tau:.4g}] s")
+        from . import guards   # stability limits: one place, with numbers
+        guards.enforce(self, ("dem_step", "relaxation_time"))
         self._check_channel()
-        self._check_cfl()
+        guards.enforce(self, ("cfl", "cell_grain"))
         if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
             raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
         if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
@@ -557,6 +569,10 @@ class Case:
         if 0 < s.frozen_depth_m < 2 * g.diameter_m:
             raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m freezes grains within "
                             f"2 d50 of the surface: allowed 0 or >= {2 * g.diameter_m:g} m")
+        tile = s.bed_tile_m
+        if len(tile) != 2 or (any(tile) and not all(t >= 10 * g.diameter_m for t in tile)):
+            raise CaseError(f"scene.bed_tile_m = {tile} m: two lengths [Lx, Ly], each at least "
+                            f"10 d50 = {10 * g.diameter_m:g} m, or [0, 0] for no tiling")
         if g.real_d50_m > 0 and g.diameter_m < g.real_d50_m:
             raise CaseError(f"grains.diameter_m = {g.diameter_m:g} m is smaller than the sand it "
                             f"stands for (grains.real_d50_m = {g.real_d50_m:g} m): "
@@ -602,20 +618,11 @@ class Case:
             return co_t, 2 * V, h["pile_perimeter_m"]
         return co_r, V, h["pile_min_m"]
 
-    def _check_cfl(self) -> None:
-        c = self.coupling
-        co, u, dx = self.courant()
-        if co > self.run.cfl_max:
-            raise CaseError(
-                f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s gives a Courant number "
-                f"{co:.3g} (velocity scale {u:.3g} m/s, cell {dx:.3g} m), "
-                f"above run.cfl_max = {self.run.cfl_max} (PISO); allowed range "
-                f"(0, {self.run.cfl_max * dx / u:.4g}] s")
-
     def _check_fluid_only(self) -> None:
+        from . import guards
         c = self.coupling
         self._check_channel()
-        self._check_cfl()
+        guards.enforce(self, ("cfl",))
         if self.run.write_interval_s < c.dt_fluid_s:
             raise CaseError(f"run.write_interval_s = {self.run.write_interval_s:g} s is below "
                             f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s")

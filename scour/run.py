@@ -110,7 +110,10 @@ def deposit_bed(run_dir: Path) -> None:
     _yadeimport_link()
     log = run_dir / "log.deposit"
     with open(log, "w") as fh:
-        proc = subprocess.Popen([SYSTEM_PYTHON, "-u", str(DEPOSIT_SCRIPT)], cwd=run_dir,
+        # yadeimport reads -j from argv: OpenMP threads of the deposition
+        threads = str(json.loads((run_dir / "case.json").read_text())["run"]["yade_threads"])
+        proc = subprocess.Popen([SYSTEM_PYTHON, "-u", str(DEPOSIT_SCRIPT), "-j", threads],
+                                cwd=run_dir,
                                 env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                 text=True)
         last = 0.0
@@ -132,7 +135,7 @@ def mpiexec_command(case: case_mod.Case, run_dir: Path) -> list:
     env = foam_env()
     fluid_ld = f"{env['FOAM_PSTREAM_SPLIT']}:{env.get('LD_LIBRARY_PATH', '')}"
     cmd = ["mpiexec", "--oversubscribe",
-           "-n", "1", SYSTEM_PYTHON, "-u", str(YADE_SCRIPT),
+           "-n", "1", SYSTEM_PYTHON, "-u", str(YADE_SCRIPT), "-j", str(case.run.yade_threads),
            ":",
            # -x applies per application context (protocol spec 2.1): after the ':'.
            "-n", str(K), "-x", f"LD_LIBRARY_PATH={fluid_ld}",

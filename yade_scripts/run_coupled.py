@@ -2,7 +2,7 @@
 
 Launched by `scour run` (scour/run.py), never by hand:
 
-    mpiexec --oversubscribe -n 1 /usr/bin/python3 -u yade_scripts/run_coupled.py \
+    mpiexec --oversubscribe -n 1 /usr/bin/python3 -u yade_scripts/run_coupled.py -j N \
           : -n K scourFoam -case RUN/fluid [-parallel]
 
 The case comes from the resolved JSON named by $SCOUR_CASE (YADE's argparse eats
@@ -193,7 +193,7 @@ def main():
         ids = scene.build(CASE, log)
     O.dt = CASE["derived"]["dt_dem_s"]
     log(f"scene {CASE['scene']['kind']}: {len(ids)} coupled grains, dt_dem = {O.dt:.6g} s, "
-        f"{N} DEM steps per exchange")
+        f"{N} DEM steps per exchange, {O.numThreads} OpenMP thread(s)")
 
     settle = CASE["scene"]["settle_time_s"]
     if settle > 0 and resumed is None:

@@ -120,7 +120,13 @@ def bed_parameters(case):
         "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
         "seed": int(case["scene"]["seed"]),
         "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
-    }
+    } | ({"bed_tile_m": _tile(case)} if _tile(case) else {})   # old keys stay valid
+
+
+def _tile(case):
+    """scene.bed_tile_m as [Lx, Ly], or None when the whole bed is deposited."""
+    t = [float(v) for v in case["scene"].get("bed_tile_m", [0.0, 0.0])]
+    return t if any(t) else None
 
 
 def bed_key(case):
@@ -328,16 +334,18 @@ def _slice_volume(zc, r, a, b):
     return f(hi) - f(lo)
 
 
-def _deposit(case):
-    """deposit() plus statistics."""
+def _deposit(case, with_pile=True):
+    """deposit() plus statistics; with_pile=False deposits a tile (no pile facets)."""
     global _deposit_scene
-    check(case)
+    if with_pile:
+        check(case)
     wall0 = time.time()
     T, x0, x1 = _bed(case)
     gr = case["grains"]
     d50, s = float(gr["diameter_m"]), float(gr["diameter_spread"])
     W = _width(case)
-    R, xp, yp = 0.5 * float(case["pile"]["diameter_m"]), float(case["pile"]["x_m"]), 0.5 * W
+    R = 0.5 * float(case["pile"]["diameter_m"]) if with_pile else 0.0
+    xp, yp = float(case["pile"]["x_m"]), 0.5 * W
     gravity = tuple(float(v) for v in case["run"]["gravity_m_s2"])
     gmag = math.sqrt(sum(v * v for v in gravity))
     if gmag <= 0:
@@ -350,7 +358,7 @@ def _deposit(case):
     n_bed = math.ceil(PACKING_MAX * (area_box - math.pi * R * R) * h / v_grain)
     n_cloud = math.ceil(n_bed * area_box / (area_box - math.pi * R * R))
     z_cloud = n_cloud * v_grain / (CLOUD_PACKING * area_box)
-    _, Rp = _pile_polygon(case)
+    Rp = _pile_polygon(case)[1] if with_pile else -math.inf
 
     caller, caller_dt = O.thisScene, O.dt
     if _deposit_scene is None:
@@ -364,7 +372,8 @@ def _deposit(case):
             frictionAngle=math.atan(float(gr["friction"])), label="bed_grains"))
         cloud, z_cloud = _cloud(case, n_cloud, 0.0, z_cloud)
         _walls(case, mat, outlet=True)
-        _pile_facets(case, mat, z_cloud + 2 * d50)
+        if with_pile:
+            _pile_facets(case, mat, z_cloud + 2 * d50)
         ids = []
         for x, y, z, r in cloud:
             if math.hypot(x - xp, y - yp) < Rp + 1.05 * r:
@@ -378,7 +387,7 @@ def _deposit(case):
         st1 = _settle(ids, t_fall, 20 * t_fall + 1.0, v_scale, "deposition")
         pre = [(O.bodies[b].state.pos[0], O.bodies[b].state.pos[1], O.bodies[b].state.pos[2],
                 O.bodies[b].shape.radius) for b in ids]
-        low = min(top for _, _, top in surface(case, pre))
+        low = min(top for _, _, top in surface(case, pre, clear_d50=1.0 if with_pile else -1e9))
         # a column a quarter grain low is the surface's own roughness
         if low < T - 0.25 * d50:
             raise BedError(f"the deposited bed's surface is as low as {low:.4g} m, below "
@@ -415,13 +424,46 @@ def _deposit(case):
     return grains, stats
 
 
+def _tiled(case, tile):
+    """Deposit one tile of tile = [Lx, Ly] without the pile, then repeat it over the
+    bed: drop the copies' grains that stick out of the bed or overlap the pile circle.
+    Each tile was deposited between walls, so neighbouring copies meet without overlap
+    (a wall-flat seam: locally looser packing, every tile)."""
+    check(case)
+    lx, ly = tile
+    T, x0, x1 = _bed(case)
+    W = _width(case)
+    sub = json.loads(json.dumps(case))
+    sub["scene"]["bed_x_range_m"] = [0.0, lx]
+    sub["domain"]["min_m"][1], sub["domain"]["max_m"][1] = 0.0, ly
+    log(f"depositing one {lx:g} x {ly:g} m tile, to repeat over {x1 - x0:g} x {W:g} m")
+    one, stats = _deposit(sub, with_pile=False)
+    R, xp, yp = 0.5 * float(case["pile"]["diameter_m"]), float(case["pile"]["x_m"]), 0.5 * W
+    grains = []
+    for i in range(math.ceil((x1 - x0) / lx)):
+        for j in range(math.ceil(W / ly)):
+            for x, y, z, r in one:
+                x, y = x + x0 + i * lx, y + j * ly
+                if x + r > x1 or y + r > W or math.hypot(x - xp, y - yp) < R + r:
+                    continue
+                grains.append((x, y, z, r))
+    stats = dict(stats, tile_m=[lx, ly], tile_grains=len(one), grains=len(grains),
+                 deposit_wall_s=stats["deposit_wall_s"])
+    return grains, stats
+
+
 def deposit(case):
     """Gravity-deposit the bed of a case; a list of (x, y, z, r) in metres.
 
     Runs in its own YADE scene: the current scene and O.dt are left untouched.
     Raises CaseError (bad parameters, named) or BedError (did not settle).
     """
-    return _deposit(case)[0]
+    return _deposit_any(case)[0]
+
+
+def _deposit_any(case):
+    tile = _tile(case)
+    return _tiled(case, tile) if tile else _deposit(case)
 
 
 # ---------------------------------------------------------------- cache
@@ -462,7 +504,7 @@ def load_or_deposit(case, cache_dir):
             info.update(cache="hit", grains=len(grains), deposit_wall_s=0.0,
                         wall_s=time.time() - t0)
             return grains, info
-    grains, stats = _deposit(case)
+    grains, stats = _deposit_any(case)
     write_text(path, _csv_text(grains))
     write_json(os.path.join(cache_dir, f"bed-{key}.json"),
                {"key": key, "parameters": bed_parameters(case), "stats": stats})

@@ -234,3 +234,29 @@ def test_a_pile_outside_the_bed_is_refused(x_m, match):
     c["pile"]["x_m"] = x_m
     with pytest.raises(CaseError, match=match):
         sand_bed.check(c)
+
+
+def test_a_tiled_bed_has_the_whole_beds_grains_and_no_overlaps(bed, tmp_path):
+    """scene.bed_tile_m: one 20 x 20 mm tile deposited, repeated 3 x 2 over the bed."""
+    import numpy as np
+    case = copy.deepcopy(CASE)
+    case["scene"]["bed_tile_m"] = [0.02, 0.02]
+    assert sand_bed.bed_key(case) != sand_bed.bed_key(CASE)
+    out = _yade(tmp_path, case, tmp_path / "cache")
+    g = np.array(sand_bed._read_csv(out["info"]["path"]))
+    n_whole = len(bed["grains"])
+    print(f"tiled bed: {len(g)} grains (whole-bed deposition: {n_whole})")
+    assert abs(len(g) - n_whole) < 0.1 * n_whole
+    x, y, z, r = g.T
+    d = np.sqrt((x[:, None] - x) ** 2 + (y[:, None] - y) ** 2 + (z[:, None] - z) ** 2)
+    overlap = (r[:, None] + r - d) / np.minimum(r[:, None], r)
+    np.fill_diagonal(overlap, -1.0)
+    print(f"largest overlap {overlap.max():.3f} r")
+    assert overlap.max() < 0.05          # contact overlap only, also across the seams
+    R, xp, yp = 0.5 * CASE["pile"]["diameter_m"], CASE["pile"]["x_m"], 0.02
+    assert (np.hypot(x - xp, y - yp) - R - r).min() > -0.05 * r.max()
+    x0, x1 = CASE["scene"]["bed_x_range_m"]
+    assert (x - 0.95 * r).min() >= x0 and (x + 0.95 * r).max() <= x1   # wall overlap
+    d50, T = CASE["grains"]["diameter_m"], CASE["scene"]["bed_thickness_m"]
+    tops = [t for _, _, t in sand_bed.surface(CASE, g.tolist(), cell_d50=2.0, clear_d50=1.0)]
+    assert all(abs(t - T) <= d50 for t in tops)
