@@ -144,6 +144,11 @@ def cmd_bench(args) -> int:
     return 1 if any(r.get("failed") for r in rows) else 0
 
 
+def cmd_sweep(args) -> int:
+    from . import sweep
+    return sweep.command(args)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="scour", description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -191,6 +196,18 @@ def main(argv=None) -> int:
                    help="5 mm cells (20x20x32), dt 5e-4 s, both solvers (slow: ours ~0.3 s/step)")
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
     b.set_defaults(fn=cmd_bench)
+    w = sub.add_parser("sweep", help="a parameter study: one run per row of a study table")
+    w.add_argument("study", help="study file (TOML or CSV), or a name under cases/studies/")
+    w.add_argument("--out", help="study folder (default runs/studies/<study>)")
+    w.add_argument("--yes", action="store_true", help="launch more runs than max_runs")
+    w.add_argument("--only-run", type=int, metavar="I",
+                   help="run only row I (0-based; e.g. $SLURM_ARRAY_TASK_ID), no aggregation")
+    w.add_argument("--collect", action="store_true",
+                   help="launch nothing: aggregate the finished runs (results.csv, plots, profiles)")
+    w.add_argument("--list", action="store_true", help="print the expanded runs, launch nothing")
+    w.add_argument("--concurrency", type=int, help="runs at a time (default: the study's)")
+    w.add_argument("--base", help="base case (overrides the study's)")
+    w.set_defaults(fn=cmd_sweep)
     args = ap.parse_args(argv)
     from .run import RunError
     try:
