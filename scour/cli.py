@@ -33,8 +33,15 @@ def _fmt(v) -> str:
     return "-" if v is None else f"{v:.3g}"
 
 
+def _stability_warnings(c, prefix: str) -> None:
+    from . import guards
+    for w in guards.warnings(c):
+        print(f"{prefix}{w}", flush=True)
+
+
 def cmd_check(args) -> int:
     c = _load(args)
+    _stability_warnings(c, f"case {c.name}: ")
     if c.fluid_only:
         co, u, dx = c.courant()
         extra = (f", pile Re_D {c.pile_Re:.3g}" if c.domain.kind == "pile_channel" else "")
@@ -63,6 +70,7 @@ def cmd_run(args) -> int:
     if not args.case:
         raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
     c = _load(args)
+    _stability_warnings(c, "[scour] ")
     out = Path(args.out) if args.out else (Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     if c.fluid_only:
         print(f"[scour] {c.name}: fluid only (no YADE), {c.n_cells} cells, "
@@ -136,6 +144,9 @@ def cmd_export_bed(args) -> int:
 
 
 def cmd_bench(args) -> int:
+    if args.what in ("profile", "exchange"):
+        from . import bench_profile
+        return bench_profile.command(args)
     from . import bench_settling
     out = Path(args.out or f"runs/bench-{args.what}")
     rows = bench_settling.main(args.case, out, paper_box=args.paper_box,
@@ -186,7 +197,15 @@ def main(argv=None) -> int:
                    help="override a model setting for every case (repeatable)")
     v.set_defaults(fn=cmd_validate)
     b = sub.add_parser("bench", help="run time against error: ours and DPMFoam on one case")
-    b.add_argument("what", choices=["settling"], help="ten Cate et al. (2002) sphere settling")
+    b.add_argument("what", choices=["settling", "profile", "exchange"],
+                   help="settling: ten Cate et al. (2002) sphere settling; profile: wall-time "
+                        "shares of a run (RUN_OR_CASE); exchange: exchange cost vs grain count")
+    b.add_argument("target", nargs="?", metavar="RUN_OR_CASE",
+                   help="profile: a finished run directory, or a case to run first")
+    b.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="profile/exchange: override a case value (repeatable)")
+    b.add_argument("--grains", help="exchange: grain counts, comma-separated "
+                                    "(default 1000,10000,100000)")
     b.add_argument("--case", choices=["E1", "E3", "E4", "all"],
                    help="one case, or all of E1, E3, E4 (default: E4 and E1)")
     b.add_argument("--out", help="output folder (default runs/bench-<what>)")
@@ -195,6 +214,7 @@ def main(argv=None) -> int:
     b.add_argument("--fine-mesh", action="store_true",
                    help="5 mm cells (20x20x32), dt 5e-4 s, both solvers (slow: ours ~0.3 s/step)")
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
+    b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
     b.set_defaults(fn=cmd_bench)
     w = sub.add_parser("sweep", help="a parameter study: one run per row of a study table")
     w.add_argument("study", help="study file (TOML or CSV), or a name under cases/studies/")

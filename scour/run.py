@@ -161,7 +161,36 @@ _DEATH = re.compile(r"rank (\d+) with PID (\d+) on node \S+ (exited on signal (\
                     r"exited with status (\d+)|returned a non-zero exit code)")
 
 
+def _blowup(output: str, run_dir: Path) -> str:
+    """The blow-up a side stopped on (YADE's BLOW-UP line, scourFoam's FatalError or a
+    floating-point trap), with the last good checkpoint; '' if there was none."""
+    what = ""
+    m = re.search(r"\[yade\] ERROR (BLOW-UP: .*)", output)
+    if m:
+        what = "YADE stopped on a blow-up: " + m.group(1).split("; last good")[0]
+    for log in sorted(run_dir.glob("log.scourFoam*")):
+        text = log.read_text(errors="replace")
+        f = re.search(r"scourFoam blow-up: ([^\n]*)", text)
+        if f and not what:
+            what = "the fluid solver stopped on a blow-up: " + f.group(1).strip()
+        elif "sigFpe" in text and not what:
+            times = re.findall(r"^Time = (\S+)", text, re.M)
+            what = (f"the fluid solver hit a floating-point trap (NaN or overflow) in the step "
+                    f"to t = {times[-1] if times else '?'} s ({log.name})")
+    if not what:
+        return ""
+    ck = sorted((run_dir / "yade" / "checkpoints").glob("*.yade.gz"),
+                key=lambda p: float(p.name[:-8]) if not p.name.startswith(".") else -1)
+    ck = [p for p in ck if not p.name.startswith(".")]
+    last = (f"last good checkpoint: {ck[-1].relative_to(run_dir)} (scour run --resume "
+            f"{run_dir} continues from it)" if ck else "no checkpoint was written before it")
+    return f"{what}; {last}"
+
+
 def _explain_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
+    blown = _blowup(output, run_dir)
+    if blown:
+        return blown + f". Logs: {run_dir}/log.yade, {run_dir}/log.scourFoam.*"
     if stalled:
         return ("the coupled job stalled (no output from either side) and was killed; "
                 f"see {run_dir}/log.yade and {run_dir}/log.scourFoam.*")
@@ -365,6 +394,9 @@ class _FluidProgress:
 
 
 def _explain_fluid_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
+    blown = _blowup(output, run_dir)
+    if blown:
+        return blown.split("; ")[0] + f". Log: {run_dir}/log.scourFoam"
     if stalled:
         return f"the solver stalled (no output) and was killed; see {run_dir}/log.scourFoam"
     i = output.find("FOAM FATAL")

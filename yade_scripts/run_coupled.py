@@ -141,6 +141,18 @@ def checkpoint():
     log(f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}.yade.gz")
 
 
+def blowup_check():
+    """Every exchange, first engine: stop on a non-finite or exploding grain
+    (yade_scripts/blowup.py), naming it and the last good checkpoint."""
+    try:
+        state["blowup"].check()
+    except Exception as e:
+        ck = state["blowup"].last_checkpoint()
+        log(f"ERROR {e}; last good checkpoint: "
+            f"{ck or 'none (no checkpoint written yet)'}")
+        raise
+
+
 def resume_state():
     """The checkpoint named by $SCOUR_RESUME_T, or None (a fresh run)."""
     t = os.environ.get("SCOUR_RESUME_T")
@@ -257,6 +269,12 @@ def main():
         from yadeimport import PyRunner
         O.engines = [PyRunner(command="checkpoint()", iterPeriod=state["checkpoint_every"],
                               initRun=False, label="checkpoint")] + O.engines
+    import blowup
+    from yadeimport import PyRunner
+    state["blowup"] = blowup.BlowupGuard(CASE, fcp, OUT, state["t_coupling"])
+    # first of all on exchange iterations: a blown-up state is never checkpointed
+    O.engines = [PyRunner(command="blowup_check()", iterPeriod=N, initRun=True,
+                          label="blowup")] + O.engines
     state["probes"] = ids[:1] if CASE["scene"]["kind"] != "floor_layer" else []
     if state["probes"]:
         state["traj"] = open(os.path.join(OUT, "trajectory.csv"), "w", buffering=1)
@@ -266,7 +284,13 @@ def main():
     # final grain state (it writes the per-grain forces at the end time).
     n_steps = int(round(CASE["run"]["end_time_s"] / C["dt_fluid_s"]))
     n_exchanges = n_steps + 1
+    # Engine timing (yade.timing) of the coupled loop, for `scour bench profile`
+    O.timingEnabled = True
+    t_loop = time.perf_counter()
     O.run(state["iter0"] + n_steps * N + 1 - O.iter, True)
+    import yade_timing
+    yade_timing.write(os.path.join(OUT, "timing.json"), time.perf_counter() - t_loop,
+                      time.time() - T0)
     progress()
     if state["traj"] is not None:
         state["traj"].close()

@@ -41,6 +41,7 @@ Description
 #include "singlePhaseTransportModel.H"
 #include "turbulentTransportModel.H"
 #include "particleCoupling.H"
+#include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +66,8 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    clockTime stepClock;
+
     while (true)
     {
         if (coupling.enabled())
@@ -74,6 +77,7 @@ int main(int argc, char *argv[])
             // the sources. YADE's terminate signal ends the loop, not endTime.
             #include "couplingExchange.H"
             if (!running) break;
+            stepClock.timeIncrement();   // the solve starts after the exchange
             ++runTime;
             alpha.oldTime() == alphaPrev;
         }
@@ -109,7 +113,15 @@ int main(int argc, char *argv[])
         laminarTransport.correct();
         turbulence->correct();
 
+        #include "checkFields.H"
+        const scalar tSolve = stepClock.timeIncrement();
+
         runTime.write();
+
+        // Per-step wall clock of the fluid's own work (the exchange stages are
+        // timed in particleCoupling): read by `scour bench profile`
+        Info<< "Timing: solve " << tSolve << " s, write "
+            << stepClock.timeIncrement() << " s" << endl;
 
         runTime.printExecutionTime(Info);
     }

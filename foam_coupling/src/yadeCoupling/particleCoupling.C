@@ -133,6 +133,7 @@ particleCoupling::particleCoupling
     implicitDrag_(false),
     checkBalance_(true),
     displacementFlow_(true),
+    candRebuilt_(0),
     historyForce_(false),
     wallRange_(0),
     nLost_(0),
@@ -432,6 +433,17 @@ void particleCoupling::mapGrains()
     }
     const indexedOctree<treeDataCell>& tree = kernelTree_();
 
+    // The candidate lists are indexed like the records; a changed count means
+    // a new id list, so start afresh (positions alone keep them correct).
+    if (candCells_.size() != n)
+    {
+        candCells_.setSize(n);
+        candCentre_.setSize(n);
+        candReach_.setSize(n);
+        candReach_ = -1;
+    }
+    candRebuilt_ = 0;
+
     for (label i = 0; i < n; ++i)
     {
         if (exchange_->owner(i) < 0)
@@ -445,8 +457,20 @@ void particleCoupling::mapGrains()
         bool ownCellTaken = false;
         if (box.overlaps(meshBb))
         {
-            const labelList cand(tree.findBox(box));
-            for (const label c : cand)
+            if (mag(x - candCentre_[i]) + reach > candReach_[i])
+            {
+                // Skin of half the reach: a bed grain moves far less than
+                // that per exchange, so its list lasts many exchanges
+                const scalar R = 1.5*reach;
+                candCentre_[i] = x;
+                candReach_[i] = R;
+                candCells_[i] = tree.findBox
+                (
+                    treeBoundBox(x - vector::one*R, x + vector::one*R)
+                );
+                ++candRebuilt_;
+            }
+            for (const label c : candCells_[i])
             {
                 const scalar r2 = magSqr(C[c] - x);
                 if (r2 <= sqr(reach))
@@ -1004,14 +1028,16 @@ bool particleCoupling::exchange()
     {
         return true;
     }
+    // Wall time of each stage, in the log: where an exchange's cost goes.
+    // "receive" starts before the count, so it holds this rank's wait for
+    // YADE's DEM steps (scour/profile.py reads it as the fluid's idle time).
+    clockTime clock;
     if (!exchange_->receiveCount())
     {
         Info<< "Coupling: YADE ended the run after " << nExchanges_
             << " exchanges" << nl << endl;
         return false;
     }
-    // Wall time of each stage, in the log: where an exchange's cost goes
-    clockTime clock;
     scalar tWait = 0, tLocate = 0, tMap = 0, tForces = 0, tSources = 0;
     exchange_->receiveParticles();
     tWait = clock.timeIncrement();
@@ -1031,6 +1057,9 @@ bool particleCoupling::exchange()
 
     const scalar dtF = mesh_.time().deltaTValue();
     const scalar dtY = exchange_->exchangeDeltaT(dtF);
+    // Up to here YADE waits for this rank; the sources are built while it
+    // runs its DEM steps
+    const scalar tSend = clock.timeIncrement();
     if (!dtWarned_ && dtY > 0)
     {
         // YADE advances N = floor(dtF/dtY) steps per exchange (protocol 3.7)
@@ -1054,7 +1083,8 @@ bool particleCoupling::exchange()
     tSources = clock.timeIncrement();
     Info<< "Coupling: " << exchange_->size() << " grains, stage wall s: receive "
         << tWait << ", locate " << tLocate << ", map+eps " << tMap << ", forces "
-        << tForces << ", sources " << tSources << endl;
+        << tForces << ", send " << tSend << ", sources " << tSources
+        << ", kernel lists rebuilt " << candRebuilt_ << endl;
     lastExchangeWrote_ = mesh_.time().writeTime();
     if (lastExchangeWrote_)
     {

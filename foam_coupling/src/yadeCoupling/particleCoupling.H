@@ -117,6 +117,16 @@ private:
         //  each overlap test: seconds per exchange for 2e4 grains). Static mesh.
         autoPtr<indexedOctree<treeDataCell>> kernelTree_;
 
+        //- Per grain: the octree's candidate cells for a box of half-width
+        //  candReach_ around candCentre_ (a Verlet-style list). Valid for any
+        //  position x and reach r with |x - centre| + r <= candReach_, so a
+        //  grain that moved little skips the octree query (most of the
+        //  mapping's cost); the cells kept and their weights are the same.
+        List<DynamicList<label>> candCells_;
+        pointField candCentre_;
+        scalarField candReach_;
+        label candRebuilt_;         //!< lists rebuilt in the last exchange
+
     // Per-exchange state
 
         labelList cellOf_;          //!< local cell per grain, -1 if not here

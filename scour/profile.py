@@ -1,0 +1,208 @@
+"""Where a coupled run's wall time goes: DEM, CFD, the exchange and I/O (`scour bench profile`).
+
+Sources (all real clocks, no estimates from models):
+- yade/timing.json: YADE's engine timing (O.timingEnabled) over the coupled loop, and
+  the loop's wall time (time.perf_counter) = the run's wall time W here;
+- log.scourFoam.<rank>: per exchange the fluid's stage clocks (receive, locate,
+  map+eps, forces, send, sources; particleCoupling::exchange) and per step
+  "Timing: solve S s, write W s" (scourFoam.C).
+
+The two sides run in lockstep: at an exchange YADE sends the grains and waits
+until the fluid has located and mapped them and returned the forces; then the
+fluid solves its step while YADE runs its N DEM steps, and whichever finishes first
+waits for the other at the next exchange. The shares below are exclusive (they add
+up to 1 with share_other) and follow YADE's clock, which spans the whole loop:
+
+    share_dem      DEM engines (collider, contacts, integrator, force reset) / W
+    share_exchange (YADE's FoamCoupling time - its wait for the fluid's solve) / W:
+                   the fluid's locate/map/forces while YADE is blocked, YADE's own
+                   packing, unpacking and force re-adding, and the wire
+    share_cfd      YADE's wait for the fluid's solve (the part of the CFD not hidden
+                   behind the DEM) / W
+    share_io       YADE's snapshot and checkpoint PyRunners, plus the fluid's field
+                   writes as far as they were not hidden behind the DEM / W
+    share_other    the rest (guard, progress, blow-up check, Python loop overhead)
+
+YADE's wait for the fluid is sum(fluid post-exchange work) - sum(YADE work between
+exchanges) + sum(fluid's own wait for YADE), the lockstep identity
+max(0, s - d) = s - d + max(0, d - s) summed over exchanges. The busy_* figures
+are per side and overlap: busy_cfd is the fluid's solve time / W whether or not
+YADE was computing at the same time.
+"""
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+DEM_CLASSES = {"ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator"}
+IO_LABELS = {"snapshot", "checkpoint"}
+STAGES = ("receive", "locate", "map+eps", "forces", "send", "sources")
+
+_STAGE = re.compile(r"^Coupling: (\d+) grains, stage wall s: (.*?)(?:, kernel lists rebuilt (\d+))?$")
+_TIMING = re.compile(r"^Timing: solve (\S+) s, write (\S+) s")
+
+
+DEFINITIONS = {
+    "wall": "YADE's coupled loop (time.perf_counter around O.run); shares are exclusive "
+            "and add up to 1 with share_other",
+    "share_dem": "YADE's DEM engines (collider, contacts, integrator, force reset) / wall",
+    "share_exchange": "YADE's FoamCoupling time minus its wait for the fluid's solve / wall: "
+                      "the fluid's locate/map/forces/send while YADE is blocked, YADE's "
+                      "packing and force re-adding, the wire",
+    "share_cfd": "YADE's wait for the fluid's solve (the CFD not hidden behind the DEM) / wall",
+    "share_io": "YADE's snapshot + checkpoint PyRunners, plus fluid writes not hidden behind "
+                "the DEM / wall",
+    "overlap": "the fluid solves while YADE runs its DEM steps (lockstep MPMD): busy_cfd is "
+               "the fluid's solve time / wall whether hidden or not; fluid_idle is the "
+               "fluid waiting for YADE",
+}
+
+
+class ProfileError(RuntimeError):
+    """The run directory lacks what the profile needs."""
+
+
+def parse_fluid_log(path: Path) -> dict:
+    """Per-exchange stage clocks and per-step solve/write clocks of one fluid log."""
+    ex, steps = [], []
+    for line in Path(path).read_text(errors="replace").splitlines():
+        m = _STAGE.match(line)
+        if m:
+            rec = {"grains": int(m.group(1))}
+            for part in m.group(2).split(", "):
+                name, _, val = part.rpartition(" ")
+                rec[name] = float(val)
+            ex.append(rec)
+            continue
+        m = _TIMING.match(line)
+        if m:
+            steps.append((float(m.group(1)), float(m.group(2))))
+    return {"exchanges": ex, "steps": steps}
+
+
+def _fluid_log(run_dir: Path) -> Path:
+    logs = sorted(run_dir.glob("log.scourFoam.*"), key=lambda p: p.name)
+    logs = [p for p in logs if p.suffix.lstrip(".").isdigit()] or logs
+    if logs:
+        return logs[0]        # the first fluid rank: the ranks wait for each other
+    if (run_dir / "log.scourFoam").exists():
+        return run_dir / "log.scourFoam"
+    raise ProfileError(f"{run_dir}: no log.scourFoam* (not a finished run directory?)")
+
+
+def analyse(run_dir) -> dict:
+    run_dir = Path(run_dir)
+    if not (run_dir / "case.json").exists():
+        raise ProfileError(f"{run_dir} is not a run directory (no case.json)")
+    from . import case as case_mod
+    case = case_mod.load(run_dir / "case.json")
+    fl = parse_fluid_log(_fluid_log(run_dir))
+    ex, steps = fl["exchanges"], fl["steps"]
+    if case.fluid_only:
+        return _fluid_only(case, steps)
+    timing_path = run_dir / "yade" / "timing.json"
+    if not timing_path.exists():
+        raise ProfileError(f"{timing_path} is missing: the run predates the timing "
+                           f"instrumentation or did not finish; profile a new run")
+    if not ex or not steps:
+        raise ProfileError(f"{run_dir}: the fluid log has no stage/step clocks (solver "
+                           f"older than the timing lines?)")
+    ty = json.loads(timing_path.read_text())
+    W = ty["loop_wall_s"]
+    eng = ty["engines"]
+    dem = sum(e["exec_s"] for e in eng if e["class"] in DEM_CLASSES)
+    foam = sum(e["exec_s"] for e in eng if e["class"] == "FoamCoupling")
+    yade_io = sum(e["exec_s"] for e in eng if e["label"] in IO_LABELS)
+    dem_steps = max((e["count"] for e in eng if e["class"] == "InteractionLoop"), default=0)
+
+    def total(key):
+        return sum(r.get(key, 0.0) for r in ex)
+    fluid_exchange = total("locate") + total("map+eps") + total("forces") + total("send")
+    fluid_wait = total("receive")           # the fluid idle, waiting for YADE's grains
+    solve = sum(s for s, _ in steps)
+    write = sum(w for _, w in steps)
+    post = total("sources") + solve + write  # fluid work while YADE runs its DEM steps
+    yade_between = W - foam                   # YADE work outside FoamCoupling
+    wait_fluid = min(max(post - yade_between + fluid_wait, 0.0), foam)
+    # the fluid's writes are on the critical path only where its wait for YADE
+    # (the next exchange's receive) did not cover them
+    write_crit = 0.0
+    for k, (_, w) in enumerate(steps):
+        slack = ex[k + 1]["receive"] if k + 1 < len(ex) else 0.0
+        write_crit += max(0.0, w - slack)
+    write_crit = min(write_crit, wait_fluid)
+    exchange = foam - wait_fluid
+    cfd = wait_fluid - write_crit
+    io = yade_io + write_crit
+    grains = sum(r["grains"] for r in ex) / len(ex)
+    n_cells = case.n_cells
+    threads = max(1, int(ty.get("threads", 1)))
+    out = {
+        "run_dir": str(run_dir), "case": case.name,
+        "wall_s": W, "exchanges": len(ex), "dem_steps": dem_steps, "fluid_steps": len(steps),
+        "grains_mean": grains, "cells": n_cells, "yade_threads": threads,
+        "fluid_ranks": case.run.fluid_ranks,
+        "dem_steps_per_exchange": case.coupling.dem_steps_per_exchange,
+        "share_dem": dem / W, "share_cfd": cfd / W, "share_exchange": exchange / W,
+        "share_io": io / W,
+        "share_other": max(0.0, 1.0 - (dem + cfd + exchange + io) / W),
+        "busy_dem": dem / W, "busy_cfd": (solve + total("sources")) / W,
+        "busy_fluid_exchange": fluid_exchange / W, "fluid_idle": fluid_wait / W,
+        "particle_steps_per_s_per_core": grains * dem_steps / dem / threads if dem > 0 else None,
+        "cell_steps_per_s": n_cells * len(steps) / solve if solve > 0 else None,
+        "exchange_s_per_exchange": exchange / len(ex),
+        "exchange_us_per_grain": exchange / len(ex) / grains * 1e6 if grains else None,
+        "fluid_stage_s_per_exchange": {k: total(k) / len(ex) for k in STAGES},
+        "seconds": {"dem": dem, "foam_coupling_yade": foam, "wait_for_fluid": wait_fluid,
+                    "exchange": exchange, "cfd_critical": cfd, "fluid_solve": solve,
+                    "fluid_write": write, "fluid_write_critical": write_crit,
+                    "yade_io": yade_io, "fluid_wait_for_yade": fluid_wait},
+        "definitions": DEFINITIONS,
+    }
+    return out
+
+
+def _fluid_only(case, steps) -> dict:
+    solve = sum(s for s, _ in steps)
+    write = sum(w for _, w in steps)
+    W = solve + write
+    return {"case": case.name, "fluid_only": True, "wall_s": W, "fluid_steps": len(steps),
+            "cells": case.n_cells, "share_dem": 0.0, "share_exchange": 0.0,
+            "share_cfd": solve / W if W else None, "share_io": write / W if W else None,
+            "particle_steps_per_s_per_core": None,
+            "cell_steps_per_s": case.n_cells * len(steps) / solve if solve else None}
+
+
+def table(p: dict) -> str:
+    """The profile as a Markdown table (docs/performance.md uses the same layout)."""
+    def pct(x):
+        return "-" if x is None else f"{100 * x:.1f} %"
+    s = p.get("seconds", {})
+    rows = [("DEM (YADE engines)", p["share_dem"], s.get("dem")),
+            ("CFD (YADE waiting for the fluid's solve)", p["share_cfd"], s.get("cfd_critical")),
+            ("exchange (FoamCoupling minus that wait)", p["share_exchange"], s.get("exchange")),
+            ("I/O (snapshots, checkpoints, fluid writes not hidden)", p["share_io"],
+             (s.get("yade_io", 0) + s.get("fluid_write_critical", 0)) if s else None)]
+    if "share_other" in p:
+        rows.append(("other (guard, progress, Python loop)", p["share_other"],
+                     p["wall_s"] * p["share_other"]))
+    lines = ["| part | share of wall | s |", "|---|---|---|"]
+    for name, sh, sec in rows:
+        lines.append(f"| {name} | {pct(sh)} | {'-' if sec is None else f'{sec:.1f}'} |")
+    ps, cs = p.get("particle_steps_per_s_per_core"), p.get("cell_steps_per_s")
+    lines.append("")
+    lines.append(f"wall {p['wall_s']:.1f} s; DEM {'-' if ps is None else f'{ps:.3g}'} "
+                 f"particle-steps/s/core; CFD {'-' if cs is None else f'{cs:.3g}'} cell-steps/s"
+                 + (f"; exchange {p['exchange_s_per_exchange']:.3g} s per exchange "
+                    f"({p['exchange_us_per_grain']:.2g} us per grain); fluid busy "
+                    f"{pct(p['busy_cfd'])} solving, idle {pct(p['fluid_idle'])} waiting for YADE"
+                    if "exchange_s_per_exchange" in p else ""))
+    return "\n".join(lines)
+
+
+def write(p: dict, run_dir) -> Path:
+    from .atomic import write_json
+    path = Path(run_dir) / "profile.json"
+    write_json(path, p)
+    return path
