@@ -23,9 +23,9 @@ up to 1 with share_other) and follow YADE's clock, which spans the whole loop:
                    writes as far as they were not hidden behind the DEM / W
     share_other    the rest (guard, progress, blow-up check, Python loop overhead)
 
-YADE's wait for the fluid is sum(fluid post-exchange work) - sum(YADE work between
-exchanges) + sum(fluid's own wait for YADE), the lockstep identity
-max(0, s - d) = s - d + max(0, d - s) summed over exchanges. The busy_* figures
+YADE's wait for the fluid is counted on the steps where the fluid did not wait for
+YADE's next grains (its next "receive" no longer than YADE's own packing time): there
+it is the fluid's post-exchange work minus YADE's mean work between exchanges. The busy_* figures
 are per side and overlap: busy_cfd is the fluid's solve time / W whether or not
 YADE was computing at the same time.
 """
@@ -122,9 +122,8 @@ def analyse(run_dir) -> dict:
     fluid_wait = total("receive")           # the fluid idle, waiting for YADE's grains
     solve = sum(s for s, _ in steps)
     write = sum(w for _, w in steps)
-    post = total("sources") + solve + write  # fluid work while YADE runs its DEM steps
     yade_between = W - foam                   # YADE work outside FoamCoupling
-    wait_fluid = min(max(post - yade_between + fluid_wait, 0.0), foam)
+    wait_fluid = min(_wait_for_fluid(ex, steps, yade_between / len(ex)), foam)
     # the fluid's writes are on the critical path only where its wait for YADE
     # (the next exchange's receive) did not cover them
     write_crit = 0.0
@@ -161,6 +160,25 @@ def analyse(run_dir) -> dict:
         "definitions": DEFINITIONS,
     }
     return out
+
+
+def _wait_for_fluid(ex, steps, d_mean_s) -> float:
+    """YADE's total wait for the fluid's solve. After step k the fluid waits
+    r_{k+1} for YADE's next grains; that includes YADE's own packing and sending
+    (p, about the smallest r seen). A step whose r clearly exceeds p was DEM-bound:
+    YADE did not wait. Otherwise YADE waited about s_k - d, the fluid's work after
+    the exchange minus YADE's mean work between exchanges."""
+    r = [e.get("receive", 0.0) for e in ex[1:]]
+    if not r:
+        return 0.0
+    p = min(r)
+    wait = 0.0
+    for k, (solve, write) in enumerate(steps):
+        if k + 1 >= len(ex) or r[k] > 2 * p + 1e-3:
+            continue
+        s_k = ex[k].get("sources", 0.0) + solve + write
+        wait += max(0.0, s_k - d_mean_s)
+    return wait
 
 
 def _fluid_only(case, steps) -> dict:

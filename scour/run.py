@@ -172,7 +172,7 @@ def _blowup(output: str, run_dir: Path) -> str:
         text = log.read_text(errors="replace")
         f = re.search(r"scourFoam blow-up: ([^\n]*)", text)
         if f and not what:
-            what = "the fluid solver stopped on a blow-up: " + f.group(1).strip()
+            what = "the fluid solver stopped on a blow-up: " + f.group(1).strip().replace('"', "")
         elif "sigFpe" in text and not what:
             times = re.findall(r"^Time = (\S+)", text, re.M)
             what = (f"the fluid solver hit a floating-point trap (NaN or overflow) in the step "
@@ -287,15 +287,17 @@ def resume(run_dir: Path, echo=True) -> dict:
     return launch(case, run_dir, echo=echo, resume_t=yname)
 
 
-def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None) -> dict:
+def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
+           prepared=False) -> dict:
     """Run the job to the end; returns run.json. Raises RunError on failure.
 
     A scene with grains runs the MPMD job YADE : scourFoam; a scene without
     grains (scene.kind = 'none') runs the fluid solver alone. resume_t: continue
     from that checkpoint (resume()), without preparing the run directory again.
+    prepared: the caller ran prepare() already (tests that edit the case first).
     """
     run_dir = Path(run_dir).resolve()
-    if resume_t is None:
+    if resume_t is None and not prepared:
         prepare(case, run_dir)
     env = foam_env()
     if resume_t is not None:
