@@ -191,7 +191,7 @@ def equilibrium_S_over_D(row: dict, refs: dict) -> dict:
 def plot_vs(path, rows: list, key: str, others: list, refs: dict) -> None:
     from .bed import _plt, _save_fig
     plt = _plt()
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = plt.subplots(figsize=(11.5, 5))
     groups = {}
     for r in rows:
         groups.setdefault(tuple((k, json.dumps(r[k])) for k in others), []).append(r)
@@ -224,7 +224,7 @@ def plot_vs(path, rows: list, key: str, others: list, refs: dict) -> None:
            title=f"scour depth against {key}\n(simulated: seconds of scour; references: "
                  f"equilibrium)")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=6.5, loc="best")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     _save_fig(fig, Path(path))
     plt.close(fig)
