@@ -7,7 +7,8 @@ exchange: the exchange cost against the grain count. One short coupled run per c
 of a floor layer of 1 mm grains (4 layers, cells 2 d, the demo's coupling: Di Felice,
 semi-implicit, kernel sigma 0.5 cell with kernel sampling), 20 exchanges of 10 DEM
 steps each; no deposition, so 1e5 grains take about a minute. Per count: the exchange's
-seconds per exchange and microseconds per grain, the fluid's stage split, the DEM's
+seconds per exchange (median of exchanges 2..n: the first builds every grain's
+kernel candidate list) and microseconds per grain, the fluid's stage split, the DEM's
 seconds per step, and from these the exchange share at 10 / 50 / 100 DEM steps per
 exchange on a DEM-bound run, x / (x + X t_step).
 """
@@ -75,7 +76,7 @@ def sweep_case(n_grains: int, fluid_ranks: int = 1, extra=()) -> case_mod.Case:
     return case_mod.from_dict(data, name=f"exchange-{n_side * n_side * layers}")
 
 
-def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=()) -> list:
+def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=(), reuse=False) -> list:
     from . import run
     rows = []
     for n in counts:
@@ -83,13 +84,27 @@ def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=()) -> list:
         run_dir = out / f"{c.name}-K{fluid_ranks}"
         print(f"[bench] exchange: {c.n_grains} grains, {c.n_cells} cells, K = {fluid_ranks} "
               f"-> {run_dir}", flush=True)
-        run.launch(c, run_dir, echo=False)
+        if not (reuse and (run_dir / "yade" / "timing.json").exists()):
+            run.launch(c, run_dir, echo=False)
         p = profile.analyse(run_dir)
         profile.write(p, run_dir)
-        x = p["exchange_s_per_exchange"]
+        # Steady cost: the first exchange builds every grain's kernel candidate
+        # list (tens of us per grain), later ones only refresh the few that moved
+        # out of their skin; so the median of exchanges 2..n, plus YADE's own
+        # per-exchange share (its FoamCoupling time beyond the fluid's stages)
+        fl = profile.parse_fluid_log(profile._fluid_log(run_dir))["exchanges"]
+        per = sorted(sum(r.get(k, 0.0) for k in ("locate", "map+eps", "forces", "send"))
+                     for r in fl[1:])
+        fluid_total = sum(sum(r.get(k, 0.0) for k in ("locate", "map+eps", "forces", "send"))
+                          for r in fl)
+        yade_extra = max(0.0, p["seconds"]["exchange"] - fluid_total) / len(fl)
+        x = per[len(per) // 2] + yade_extra
         t_step = p["seconds"]["dem"] / p["dem_steps"]
         row = {"grains": c.n_grains, "cells": c.n_cells, "fluid_ranks": fluid_ranks,
-               "exchange_s": x, "exchange_us_per_grain": p["exchange_us_per_grain"],
+               "exchange_s": x, "exchange_us_per_grain": x / c.n_grains * 1e6,
+               "exchange_s_mean": p["exchange_s_per_exchange"],
+               "first_exchange_s": sum(fl[0].get(k, 0.0) for k in ("locate", "map+eps",
+                                                                  "forces", "send")),
                "fluid_stages_s": p["fluid_stage_s_per_exchange"], "dem_s_per_step": t_step,
                "particle_steps_per_s_per_core": p["particle_steps_per_s_per_core"],
                "share_exchange_measured": p["share_exchange"],
@@ -105,13 +120,15 @@ def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=()) -> list:
 
 
 def exchange_table(rows) -> str:
-    lines = ["| grains | K | exchange s | us/grain | locate / map+eps / forces / send s | "
-             "DEM s/step | share at 10 / 50 / 100 steps per exchange |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| grains | K | exchange s (median) | us/grain | first exchange s | "
+             "locate / map+eps / forces / send s (mean) | DEM s/step | "
+             "share at 10 / 50 / 100 steps per exchange |",
+             "|---|---|---|---|---|---|---|---|"]
     for r in rows:
         f = r["fluid_stages_s"]
         lines.append(f"| {r['grains']} | {r['fluid_ranks']} | {r['exchange_s']:.3g} | "
-                     f"{r['exchange_us_per_grain']:.3g} | {f['locate']:.2g} / {f['map+eps']:.2g} / "
+                     f"{r['exchange_us_per_grain']:.3g} | {r['first_exchange_s']:.3g} | "
+                     f"{f['locate']:.2g} / {f['map+eps']:.2g} / "
                      f"{f['forces']:.2g} / {f['send']:.2g} | {r['dem_s_per_step']:.3g} | "
                      f"{100 * r['share_at_10']:.1f} / {100 * r['share_at_50']:.1f} / "
                      f"{100 * r['share_at_100']:.1f} % |")
@@ -132,10 +149,12 @@ def command(args) -> int:
     out = Path(args.out or "runs/bench-exchange")
     out.mkdir(parents=True, exist_ok=True)
     counts = [int(float(x)) for x in (args.grains or "1000,10000,100000").split(",")]
-    rows = run_exchange(counts, out, fluid_ranks=getattr(args, "fluid_ranks", None) or 1,
-                        extra=_overrides(args))
-    write_json(out / "exchange_cost.json", rows)
-    write_text(out / "exchange_cost.md", exchange_table(rows) + "\n")
+    K = getattr(args, "fluid_ranks", None) or 1
+    rows = run_exchange(counts, out, fluid_ranks=K, extra=_overrides(args),
+                        reuse=getattr(args, "reuse", False))
+    # one table per K, so a K = 2 sweep does not overwrite the K = 1 one
+    write_json(out / f"exchange_cost_K{K}.json", rows)
+    write_text(out / f"exchange_cost_K{K}.md", exchange_table(rows) + "\n")
     print(exchange_table(rows))
-    print(f"[bench] table: {out}/exchange_cost.md")
+    print(f"[bench] table: {out}/exchange_cost_K{K}.md")
     return 0

@@ -215,6 +215,8 @@ def main(argv=None) -> int:
                    help="5 mm cells (20x20x32), dt 5e-4 s, both solvers (slow: ours ~0.3 s/step)")
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
+    b.add_argument("--reuse", action="store_true",
+                   help="exchange: re-analyse finished runs in --out instead of running again")
     b.set_defaults(fn=cmd_bench)
     w = sub.add_parser("sweep", help="a parameter study: one run per row of a study table")
     w.add_argument("study", help="study file (TOML or CSV), or a name under cases/studies/")
