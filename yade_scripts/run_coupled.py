@@ -175,6 +175,23 @@ def release():
     log(f"spin-up over at t = {O.time - state['t_coupling']:.4g} s: grains released")
 
 
+def start_freezing():
+    """Deep grains (frozen by sand_bed.add_bed, or in the checkpoint) skip the
+    integrator and, with the collider's mask, every frozen-frozen contact; they
+    are woken as the surface comes down (yade_scripts/freezing.py)."""
+    import freezing
+    import sand_bed
+    from yadeimport import PyRunner
+    collider = next(e for e in O.engines if e.label == "collider")
+    sand_bed.exclude_frozen_pairs(collider)
+    state["freezer"] = freezing.Freezer(CASE, collider, log)
+    every = N * freezing.WAKE_EVERY_EXCHANGES
+    O.engines = O.engines + [PyRunner(command="state['freezer'].wake()", iterPeriod=every,
+                                      initRun=False, label="wake")]
+    log(f"freezing: {len(state['freezer'].frozen)} grains frozen, checked for waking "
+        f"every {freezing.WAKE_EVERY_EXCHANGES} exchanges")
+
+
 def snapshot():
     """Every run.write_interval_s: the bed's grains, the grain balance."""
     # label by the exchange the grains belong to (the run's last DEM step is one
@@ -261,6 +278,8 @@ def main():
             O.engines = O.engines + [PyRunner(command="release()", firstIterRun=at,
                                               iterPeriod=10 ** 9, label="release")]
             log(f"spin-up: {len(held)} grains held fixed for {spin:g} s (to iteration {at})")
+        if CASE["scene"]["frozen_depth_m"] > 0:
+            start_freezing()
     state["t_coupling"] = resumed["t_coupling"] if resumed else O.time
     state["iter0"] = resumed["iter0"] if resumed else O.iter
     every_write = max(1, int(round(CASE["run"]["write_interval_s"] / C["dt_fluid_s"])))
@@ -300,6 +319,7 @@ def main():
     final = {"iterations": O.iter, "exchanges": n_exchanges, "lost_bodies": sorted(state["lost"]),
              "foam_dt_s": fcp.foamDeltaT, "exchange_interval": fcp.dataExchangeInterval,
              "wall_s": time.time() - T0,
+             "freezing": state["freezer"].counts() if state.get("freezer") else None,
              "grains": [{"id": b, "pos": list(O.bodies[b].state.pos),
                          "vel": list(O.bodies[b].state.vel)} for b in ids
                         if CASE["scene"]["kind"] != "sand_bed"]}

@@ -101,6 +101,7 @@ def build_sand_bed(case, log):
     sand_bed.add_pile(case, mat)
     add_outlet_sill(case, mat)
     coupled, frozen = sand_bed.add_bed(case, mat, grains)
-    log(f"sand bed: {len(coupled)} coupled grains, {len(frozen)} frozen below "
-        f"{case['scene']['frozen_depth_m']:g} m under the surface")
-    return coupled
+    log(f"sand bed: {len(coupled) + len(frozen)} grains, {len(frozen)} of them frozen "
+        f"(more than {case['scene']['frozen_depth_m']:g} m under the surface)")
+    # frozen grains stay coupled: the fluid sees the deep bed (yade_scripts/freezing.py)
+    return coupled + frozen

@@ -91,11 +91,45 @@ if os.environ.get("SAND_BED_ADD"):
         "pile_z_top": max(O.bodies[b].shape.vertices[k][2] + O.bodies[b].state.pos[2]
                           for b in pile for k in range(3)),
     }
+
+if os.environ.get("SAND_BED_WAKE"):
+    # dig a hole down to the frozen layer away from the pile, then let the freezer look
+    import freezing
+    O.reset()
+    mat = scene.grain_material(case)
+    sand_bed.add_channel_walls(case, mat)
+    sand_bed.add_pile(case, mat)
+    coupled, frozen = sand_bed.add_bed(case, mat, grains)
+    O.engines = engines.dem_engines(case)
+    collider = sand_bed.exclude_frozen_pairs(O.engines[1])
+    O.dt = sand_bed.critical_step(case)
+    fr = freezing.Freezer(case, collider, print)
+    O.run(1, True)
+    first = fr.wake()                      # the rough surface's own adjustment
+    hole = [float(v) for v in os.environ["SAND_BED_WAKE"].split(",")]   # x0, x1, y0, y1
+    inside = lambda p: hole[0] <= p[0] <= hole[1] and hole[2] <= p[1] <= hole[3]
+    for b in list(coupled):
+        if O.bodies[b].dynamic and inside(O.bodies[b].state.pos):
+            O.bodies.erase(b)
+    still = set(fr.frozen)
+    n = fr.wake()
+    woken = [b for b in still if b not in set(fr.frozen)]
+    O.run(20, True)
+    wz = set(woken)
+    fz = set(fr.frozen)
+    out["wake"] = {"first": first, "second": n, "frozen_left": len(fr.frozen),
+                   "woken_xy": [list(O.bodies[b].state.pos)[:2] for b in woken],
+                   "woken_dynamic": all(O.bodies[b].dynamic for b in woken),
+                   "woken_frozen_contacts": sum(1 for i in O.interactions if i.isReal and
+                                                ((i.id1 in wz and i.id2 in fz) or
+                                                 (i.id2 in wz and i.id1 in fz))),
+                   "frozen_frozen": sum(1 for i in O.interactions if i.isReal and
+                                        i.id1 in fz and i.id2 in fz)}
 print("RESULT " + json.dumps(out), flush=True)
 '''
 
 
-def _yade(tmp_path, case, cache, add=False, timeout=240):
+def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
     from scour.run import _yadeimport_link
@@ -107,6 +141,8 @@ def _yade(tmp_path, case, cache, add=False, timeout=240):
                SAND_BED_CACHE=str(cache), OMP_NUM_THREADS="1")
     if add:
         env["SAND_BED_ADD"] = "1"
+    if wake:
+        env["SAND_BED_WAKE"] = ",".join(str(v) for v in wake)
     r = subprocess.run([YADE_PYTHON, "-u", str(tmp_path / "driver.py")], env=env,
                        capture_output=True, text=True, timeout=timeout, cwd=tmp_path)
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")]
@@ -260,3 +296,19 @@ def test_a_tiled_bed_has_the_whole_beds_grains_and_no_overlaps(bed, tmp_path):
     d50, T = CASE["grains"]["diameter_m"], CASE["scene"]["bed_thickness_m"]
     tops = [t for _, _, t in sand_bed.surface(CASE, g.tolist(), cell_d50=2.0, clear_d50=1.0)]
     assert all(abs(t - T) <= d50 for t in tops)
+
+
+def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
+    """yade_scripts/freezing.py: a hole dug to the frozen layer wakes the frozen
+    grains under it (and its neighbour columns), and no others; woken grains move
+    and touch their frozen neighbours at once (the collider re-sorts)."""
+    hole = (0.055, 0.068, 0.002, 0.012)          # x0, x1, y0, y1: 13 x 10 mm, off the pile
+    out = _yade(tmp_path, CASE, bed["cache"], wake=hole)["wake"]
+    reach = 2 * 2.0 * CASE["grains"]["diameter_m"]     # two columns of 2 d50
+    print({k: v for k, v in out.items() if k != "woken_xy"})
+    assert out["second"] > 10
+    far = [xy for xy in out["woken_xy"] if not (hole[0] - reach <= xy[0] <= hole[1] + reach
+                                                and hole[2] - reach <= xy[1] <= hole[3] + reach)]
+    assert not far, far[:5]
+    assert out["woken_dynamic"] and out["woken_frozen_contacts"] > 0
+    assert out["frozen_frozen"] == 0
