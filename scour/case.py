@@ -231,7 +231,9 @@ class Scene(Section):
                                  "(full width)")
     frozen_depth_m: float = si("m", 0.0, lo=0.0, hi=100.0,
                                doc="sand_bed: grains deeper than this below the bed surface "
-                                   "are fixed and not coupled (0: none fixed)")
+                                   "are frozen: not integrated, no contacts among them, still "
+                                   "seen by the fluid; they wake when the local surface comes "
+                                   "this close (yade_scripts/freezing.py; 0: none frozen)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
     bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "

@@ -518,8 +518,9 @@ def add_bed(case, mat, grains):
     """Add the bed's grains to the current scene; (coupled_ids, frozen_ids).
 
     A grain whose top z + r is more than scene.frozen_depth_m below the bed top
-    scene.bed_thickness_m is frozen: dynamic = False, group mask 1 | STATIC_MASK,
-    not coupled (frozen_depth_m <= 0: none). Call exclude_frozen_pairs(collider)
+    scene.bed_thickness_m is frozen: dynamic = False, group mask 1 | STATIC_MASK
+    (frozen_depth_m <= 0: none); the coupled run keeps it in the coupling and
+    wakes it (yade_scripts/freezing.py). Call exclude_frozen_pairs(collider)
     on the run's collider so that frozen grains never get contacts among themselves
     (they cannot move anyway).
     """
