@@ -1,5 +1,6 @@
 """Killing either side mid-run ends the other, non-zero, within 30 s, with a
 message that says what happened."""
+import re
 import subprocess
 import sys
 import time
@@ -24,11 +25,34 @@ def _start(tmp_path):
     pytest.fail("the coupled run did not start")
 
 
-def _pid(pattern):
-    r = subprocess.run(["pgrep", "-f", pattern], capture_output=True, text=True)
-    pids = [int(x) for x in r.stdout.split()]
-    assert pids, pattern
-    return pids[0]
+def _descendants(pid):
+    out, todo = [], [pid]
+    while todo:
+        r = subprocess.run(["pgrep", "-P", str(todo.pop())], capture_output=True, text=True)
+        kids = [int(x) for x in r.stdout.split()]
+        out += kids
+        todo += kids
+    return out
+
+
+def _pid(pattern, root):
+    """The process of this test's own job matching pattern. A machine-wide
+    pgrep -f would also find other users' coupled runs on a shared machine."""
+    rx = re.compile(pattern)
+    for pid in _descendants(root):
+        try:
+            cmd = open(f"/proc/{pid}/cmdline").read().replace("\0", " ").strip()
+        except OSError:
+            continue
+        if rx.search(cmd):
+            return pid
+    pytest.fail(f"no process of this job matches {pattern}")
+
+
+def _kill_job(root):
+    """Stop what is left of this test's job (its mpiexec runs in a session of its own)."""
+    for pid in reversed(_descendants(root)):
+        subprocess.run(["kill", "-9", str(pid)], capture_output=True)
 
 
 @pytest.mark.parametrize("victim, pattern, who", [
@@ -37,11 +61,12 @@ def _pid(pattern):
 ])
 def test_killing_one_side_ends_the_other(built, tmp_path, victim, pattern, who):
     p, out = _start(tmp_path)
-    subprocess.run(["kill", "-9", str(_pid(pattern))])
+    subprocess.run(["kill", "-9", str(_pid(pattern, p.pid))])
     t0 = time.time()
     try:
         _, err = p.communicate(timeout=30)
     except subprocess.TimeoutExpired:
+        _kill_job(p.pid)
         p.kill()
         pytest.fail(f"killing the {victim} did not end the job within 30 s")
     print(f"ended {time.time() - t0:.1f} s after the kill: {err.strip()}")
