@@ -3,13 +3,15 @@ from yadeimport import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, B
                         Bo1_Facet_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
                         Ig2_Wall_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom,
                         Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic,
-                        NewtonIntegrator, PyRunner)
+                        NewtonIntegrator, PyRunner, O)
 
 
 def dem_engines(case):
-    """Contacts and integration, without the coupling (used while grains settle)."""
-    return [
-        ForceResetter(label="reset"),
+    """Contacts and integration, without the coupling (used while grains settle).
+
+    A scene of one body (a lone sphere, no floor) can have no contact: it gets
+    no collider and no contact loop (`contacts_needed`)."""
+    contacts = [
         InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()],
                               label="collider"),
         InteractionLoop(
@@ -17,10 +19,17 @@ def dem_engines(case):
             [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
             [Law2_ScGeom_ViscElPhys_Basic()],
             label="contacts"),
+    ] if contacts_needed() else []
+    return [ForceResetter(label="reset")] + contacts + [
         # No numerical damping: dissipation is the dashpot's and the fluid's.
         NewtonIntegrator(gravity=tuple(case["run"]["gravity_m_s2"]), damping=0.0,
                          label="newton"),
     ]
+
+
+def contacts_needed():
+    """More than one body in the scene (call after the scene is built)."""
+    return len(O.bodies) > 1
 
 
 def coupled_engines(case, foam_coupling, before_exchange, monitor, progress_s):
@@ -34,4 +43,5 @@ def coupled_engines(case, foam_coupling, before_exchange, monitor, progress_s):
     guard = PyRunner(command=before_exchange, iterPeriod=N, initRun=False, label="guard")
     mon = PyRunner(command=monitor, iterPeriod=N, initRun=True, label="monitor")
     prog = PyRunner(command="progress()", realPeriod=progress_s, label="progress")
-    return eng[:3] + [guard, foam_coupling] + eng[3:] + [mon, prog]
+    k = len(eng) - 1          # the coupling goes just before the integrator
+    return eng[:k] + [guard, foam_coupling] + eng[k:] + [mon, prog]
