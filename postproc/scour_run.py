@@ -3,7 +3,9 @@
 metrics.json keys (SI): max_scour_depth_m, max_scour_location_m [x, y],
 far_field_bed_change_m, d50_m, grains_initial, grains_in_bed, grains_removed,
 grains_lost, simulated_s, wall_s, fluid_ranks, plus the bed module's details
-(front/side/back depths, definitions) under "bed".
+(front/side/back depths, definitions) under "bed" and, under "equilibrium", the
+empirical equilibrium S/D of postproc/equilibrium.py for the run's conditions
+beside the simulated S/D (seconds of scour against hours in a flume).
 """
 from __future__ import annotations
 
@@ -33,6 +35,21 @@ def finish(run_dir, record: dict) -> dict:
         "wall_s": record["wall_s"],
         "fluid_ranks": case["run"]["fluid_ranks"],
         "bed": mb,
+        "equilibrium": _equilibrium(run_dir, mb["max_scour_depth_m"]),
     }
     write_json(run_dir / "metrics.json", m, default=str)
     return m
+
+
+def _equilibrium(run_dir: Path, max_scour_m: float) -> dict:
+    from scour import case as case_mod, sediment
+    from . import equilibrium
+    c = case_mod.load(run_dir / "case.json")
+    n = sediment.numbers(c)
+    D = c.pile.diameter_m
+    refs = equilibrium.S_over_D(D, n["water_depth_m"], n["froude"], c.grains.diameter_m,
+                                equilibrium.read_references())
+    sim = max_scour_m / D
+    return {"simulated_S_over_D": sim, "froude": n["froude"], "shields_ratio": n["shields_ratio"],
+            "references_S_over_D": refs,
+            "simulated_over_reference": {k: sim / v for k, v in refs.items()}}

@@ -39,9 +39,8 @@ import numpy as np
 from scour import sediment
 from scour.atomic import write_text
 
-from . import bed
+from . import bed, equilibrium
 
-REFERENCES_CSV = Path("/work/shared/data/scour_equilibrium_references.csv")
 G_M_S2 = 9.81
 DERIVED = ("d50_m", "pile_diameter_m", "velocity_m_s", "water_depth_m", "shields",
            "shields_critical", "shields_ratio", "Re_D", "D_over_d50", "froude")
@@ -66,7 +65,7 @@ def derived(case) -> dict:
     return {"d50_m": case.grains.diameter_m, "pile_diameter_m": case.pile.diameter_m,
             "velocity_m_s": V, "water_depth_m": h, "shields": n["shields"],
             "shields_critical": n["shields_critical"], "shields_ratio": n["shields_ratio"],
-            "Re_D": n["Re_D"], "D_over_d50": n["D_over_d50"], "froude": V / math.sqrt(g * h)}
+            "Re_D": n["Re_D"], "D_over_d50": n["D_over_d50"], "froude": n["froude"]}
 
 
 def read_history(run_dir) -> tuple:
@@ -158,33 +157,10 @@ def write_csv(path, rows: list, columns: list) -> None:
 
 
 # ==== equilibrium references =========================================================
-def read_references(path=REFERENCES_CSV) -> dict:
-    """{id: row} of the shared references file (a '#' comment block, then a header)."""
-    path = Path(path)
-    if not path.exists():
-        return {}
-    lines = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
-    return {r["id"]: r for r in csv.DictReader(lines)}
-
-
 def equilibrium_S_over_D(row: dict, refs: dict) -> dict:
-    """S/D of the references we can evaluate for a run's conditions (circular pile
-    aligned with the flow: K1 = K2 = 1, K3 = 1.1 clear water/plane bed, K4 = 1; Phi =
-    1; Froehlich in analysis mode, without '+ a'; both capped at 2.4 a for Fr <= 0.8,
-    3.0 a above, as the file says). D50 is the model grain (grains.diameter_m)."""
-    a, y1, fr, d50 = (row["pile_diameter_m"], row["water_depth_m"], row["froude"],
-                      row["d50_m"])
-    cap = (2.4 if fr <= 0.8 else 3.0) * a
-    out = {}
-    if "sumer_fredsoe_livebed" in refs:
-        out["Sumer & Fredsoe live bed, S/D = 1.3"] = 1.3
-    if "hec18_csu" in refs:
-        ys = 2.0 * 1.0 * 1.0 * 1.1 * 1.0 * a ** 0.65 * y1 ** 0.35 * fr ** 0.43
-        out["HEC-18 CSU"] = min(ys, cap) / a
-    if "froehlich_1991" in refs:
-        ys = 0.32 * 1.0 * a ** 0.62 * y1 ** 0.47 * fr ** 0.22 * d50 ** -0.09
-        out["Froehlich (1991)"] = min(ys, cap) / a
-    return out
+    """postproc/equilibrium.S_over_D for a results row (D50: the model grain)."""
+    return equilibrium.S_over_D(row["pile_diameter_m"], row["water_depth_m"], row["froude"],
+                                row["d50_m"], refs)
 
 
 # ==== plots ==========================================================================
@@ -294,7 +270,7 @@ def aggregate(study, out) -> dict:
     rows = results_rows(study, out)
     cols = ["run_id", "status", *study.keys, *DERIVED, *OUTPUTS]
     write_csv(out / "results.csv", rows, cols)
-    refs = read_references()
+    refs = equilibrium.read_references()
     plots = []
     (out / "plots").mkdir(exist_ok=True)
     for key in study.keys:

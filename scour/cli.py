@@ -102,6 +102,10 @@ def _finish_run(c, out, rec) -> int:
               f"{_fmt(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
               f"{m['grains_in_bed']} in bed + {m['grains_removed']} removed + "
               f"{m['grains_lost']} lost; bed files: {out}/bed/, metrics: {out}/metrics.json")
+        eq = m["equilibrium"]
+        refs = ", ".join(f"{k} {v:.2f}" for k, v in eq["references_S_over_D"].items())
+        print(f"[scour] S/D simulated {eq['simulated_S_over_D']:.3f} after "
+              f"{m['simulated_s']:.3g} s; equilibrium references (hours of scour): {refs}")
         return 0
     from postproc import export
     summ = export.export(out)

@@ -28,7 +28,7 @@ def numbers(case) -> dict:
     return {"u_star_m_s": u_star, "shields": theta, "shields_critical": theta_cr,
             "shields_ratio": theta / theta_cr, "d_star": d_star, "Re_D": V * D / nu,
             "D_over_d50": D / d, "h_over_D": h / D, "water_depth_m": h,
-            "clear_water": theta < theta_cr}
+            "froude": V / math.sqrt(g * h), "clear_water": theta < theta_cr}
 
 
 def describe(case) -> str:
