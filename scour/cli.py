@@ -151,6 +151,11 @@ def cmd_bench(args) -> int:
     if args.what in ("profile", "exchange"):
         from . import bench_profile
         return bench_profile.command(args)
+    if args.what == "stability":
+        from . import bench_stability
+        return bench_stability.command(args)
+    if args.case not in (None, "E1", "E3", "E4", "all"):
+        raise case_mod.CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
     from . import bench_settling
     out = Path(args.out or f"runs/bench-{args.what}")
     rows = bench_settling.main(args.case, out, paper_box=args.paper_box,
@@ -201,17 +206,20 @@ def main(argv=None) -> int:
                    help="override a model setting for every case (repeatable)")
     v.set_defaults(fn=cmd_validate)
     b = sub.add_parser("bench", help="run time against error: ours and DPMFoam on one case")
-    b.add_argument("what", choices=["settling", "profile", "exchange"],
+    b.add_argument("what", choices=["settling", "profile", "exchange", "stability"],
                    help="settling: ten Cate et al. (2002) sphere settling; profile: wall-time "
-                        "shares of a run (RUN_OR_CASE); exchange: exchange cost vs grain count")
+                        "shares of a run (RUN_OR_CASE); exchange: exchange cost vs grain count; "
+                        "stability: stability map of time steps, stiffness, grain/cell size")
     b.add_argument("target", nargs="?", metavar="RUN_OR_CASE",
                    help="profile: a finished run directory, or a case to run first")
     b.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
                    help="profile/exchange: override a case value (repeatable)")
     b.add_argument("--grains", help="exchange: grain counts, comma-separated "
                                     "(default 1000,10000,100000)")
-    b.add_argument("--case", choices=["E1", "E3", "E4", "all"],
-                   help="one case, or all of E1, E3, E4 (default: E4 and E1)")
+    b.add_argument("--case", help="settling: E1, E3, E4 or all (default: E4 and E1); "
+                                  "stability: the base case (default settling_cloud, shrunk)")
+    b.add_argument("--quick", action="store_true",
+                   help="stability: the short sweep (a few minutes) instead of the full one")
     b.add_argument("--out", help="output folder (default runs/bench-<what>)")
     b.add_argument("--paper-box", action="store_true",
                    help="the paper's 300 mm box, 10x10x60 cells, dt 1e-4 s, both solvers")
