@@ -8,12 +8,14 @@ from pathlib import Path
 COLOURS = {"bounded": "tab:green", "blew-up-detected": "tab:red", "unbounded": "tab:orange",
            "failed-other": "tab:purple", "silent-NaN": "black", "hung": "tab:brown",
            "refused": "tab:gray"}
-# (x, y, guard limit on x, guard limit on y): the guards refuse above 1 on the first
-# three ratios; cell/grain is shown as d/dx (centroid refuses above about 1.1)
+# (x, y, guard limit on x, guard limit on y): the guards refuse above 1 on the
+# DEM and tau_p ratios and above run.cfl_max (0.5) on the Courant estimate; the
+# cell/grain volume is shown as d/dx, where 'centroid' refuses above 1.0 for the
+# default base (eps_min 0.3, diameter spread 0.1: (0.7 6/pi / 1.1^3)^(1/3))
 PANELS = [("dt_dem_over_dt_crit", "dt_fluid_over_tau_p", 1.0, 1.0),
-          ("dt_dem_over_dt_crit", "d_over_dx", 1.0, None),
+          ("dt_dem_over_dt_crit", "d_over_dx", 1.0, 1.0),
           ("courant_estimate", "dt_fluid_over_tau_p", 0.5, 1.0),
-          ("d_over_dx", "courant_estimate", None, 0.5)]
+          ("d_over_dx", "courant_estimate", 1.0, 0.5)]
 
 
 def plot(rows: list, path: Path) -> None:
@@ -24,8 +26,8 @@ def plot(rows: list, path: Path) -> None:
     for ax, (kx, ky, lx, ly) in zip(axes.flat, PANELS):
         for r in rows:
             refused = bool(r.get("guards_refuse"))
-            ax.scatter(float(r[kx]), float(r[ky]), s=70, c=COLOURS.get(r["status"], "k"),
-                       marker="x" if refused else "o", linewidths=2, zorder=3)
+            ax.scatter(float(r[kx]), float(r[ky]), s=60, c=COLOURS.get(r["status"], "k"),
+                       marker="x" if refused else "o", linewidths=2, zorder=3, alpha=0.8)
             ax.annotate(r["id"], (float(r[kx]), float(r[ky])), fontsize=6,
                         xytext=(3, 3), textcoords="offset points")
         for lim, line in ((lx, ax.axvline), (ly, ax.axhline)):
@@ -38,7 +40,7 @@ def plot(rows: list, path: Path) -> None:
         ax.grid(True, which="both", alpha=0.3)
     handles = [plt.Line2D([], [], marker="o", ls="", color=c, label=s)
                for s, c in COLOURS.items() if any(r["status"] == s for r in rows)]
-    handles += [plt.Line2D([], [], marker="o", ls="", color="k", mfc="none", label="guards pass"),
+    handles += [plt.Line2D([], [], marker="o", ls="", color="k", label="guards pass"),
                 plt.Line2D([], [], marker="x", ls="", color="k", label="guards refuse")]
     fig.legend(handles=handles, loc="upper center", ncol=4, fontsize=9)
     fig.suptitle("Stability map (dashed: the guards' limits)", y=0.93, fontsize=10)
@@ -58,10 +60,10 @@ def _g(v) -> str:
 
 def table(rows: list) -> str:
     cols = ["id", "dt_dem/crit", "dt_f/tau_p", "Co est", "Co max", "d/dx", "guards refuse",
-            "status", "v_grain m/s", "v_fluid m/s", "KE/E_avail", "wall s"]
+            "status", "v_grain m/s", "U max m/s", "flux m/s", "KE/E_avail", "wall s"]
     keys = ["dt_dem_over_dt_crit", "dt_fluid_over_tau_p", "courant_estimate", "max_courant",
             "d_over_dx", "guards_refuse", "status", "max_grain_speed_m_s",
-            "max_fluid_speed_m_s", "grain_ke_over_available", "wall_s"]
+            "max_fluid_speed_m_s", "max_flux_speed_m_s", "grain_ke_over_available", "wall_s"]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
         lines.append("| " + " | ".join([r["id"]] + [_g(r.get(k)) or "-" for k in keys]) + " |")

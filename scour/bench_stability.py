@@ -94,7 +94,7 @@ def points(b: Base, quick: bool) -> list:
             f"coupling.dt_fluid_s={n * dt_dem:.6g}")
     visc = b.load([f"fluid.mu_Pa_s={VISCOUS_MU_PA_S}"])
     tau = visc.particle_relaxation_time_s
-    for k in ((3.0,) if quick else (0.5, 1.5, 3.0)):
+    for k in ((3.0,) if quick else (0.1, 0.25, 0.5, 1.5, 3.0)):
         n = max(1, round(k * tau / dt_dem))
         add(f"dt_fluid_{k:g}tau", "dt_fluid", f"fluid.mu_Pa_s={VISCOUS_MU_PA_S}",
             f"coupling.dem_steps_per_exchange={n}", f"coupling.dt_fluid_s={n * dt_dem:.6g}")
@@ -189,8 +189,10 @@ def run_point(base: Base, pt: dict, out: Path, timeout_s: float = WALL_TIMEOUT_S
         text, timed_out = "", True
     (out / "specs" / f"{pt['id']}.log").write_text(text or "")
     m = re.search(r"^(RUNERROR|CASEERROR): (.*)", text or "", re.M | re.S)
-    return dict(rc=proc.returncode, timed_out=timed_out, wall_s=time.time() - t0,
-                kind=m.group(1) if m else "", message=m.group(2).strip() if m else "")
+    res = dict(rc=proc.returncode, timed_out=timed_out, wall_s=time.time() - t0,
+               kind=m.group(1) if m else "", message=m.group(2).strip() if m else "")
+    (out / "specs" / f"{pt['id']}.result.json").write_text(json.dumps(res))
+    return res
 
 
 def _child(spec_path: str) -> int:
@@ -255,7 +257,7 @@ def measure(case, run_dir: Path) -> dict:
     import numpy as np
     from postproc import readers
     res = {"max_grain_speed_m_s": None, "max_fluid_speed_m_s": None, "max_courant": None,
-           "max_grain_ke_J": None, "nonfinite": []}
+           "max_flux_speed_m_s": None, "max_grain_ke_J": None, "nonfinite": []}
     vmax, kmax = [], []
     pdir = run_dir / "fluid" / "postProcessing" / "particles"
     rho_p = case.grains.rho_kg_m3
@@ -281,13 +283,15 @@ def measure(case, run_dir: Path) -> dict:
     fluid = run_dir / "fluid"
     times = readers.time_dirs(fluid) if fluid.is_dir() else []
     umax = []
-    if times:
-        for fld in ("U", "p"):
-            if (times[-1] / fld).exists() and not _finite_file(times[-1] / fld):
-                res["nonfinite"].append(f"fluid/{times[-1].name}/{fld}")
-        if f"fluid/{times[-1].name}/U" not in res["nonfinite"] and (times[-1] / "U").exists():
-            U = readers.read_internal_field(times[-1] / "U")
+    for t in times:     # every write time: the cell velocities
+        bad = [fld for fld in ("U", "p") if (t / fld).exists() and not _finite_file(t / fld)]
+        res["nonfinite"] += [f"fluid/{t.name}/{fld}" for fld in bad]
+        if "U" not in bad and (t / "U").exists():
+            U = readers.read_internal_field(t / "U")
             umax.append(float(np.sqrt((np.atleast_2d(U) ** 2).sum(axis=1)).max()))
+    res["max_fluid_speed_m_s"] = max(umax) if umax else None
+    # every step: the face-flux speed behind the solver's max Courant number (it
+    # includes the one-step flux pulses of d(eps)/dt as grains cross cell faces)
     log = run_dir / "log.scourFoam.1"
     if log.exists():
         co = re.findall(r"^Courant Number mean: (\S+) max: (\S+)", log.read_text(errors="replace"),
@@ -298,11 +302,10 @@ def measure(case, run_dir: Path) -> dict:
         vals = [v for v in vals if math.isfinite(v)]
         if vals:
             res["max_courant"] = max(vals)
-            dx = min(case.domain.cell_size_m)
-            umax.append(max(vals) * dx / case.coupling.dt_fluid_s)
+            res["max_flux_speed_m_s"] = (max(vals) * min(case.domain.cell_size_m)
+                                         / case.coupling.dt_fluid_s)
     res["max_grain_speed_m_s"] = max(vmax) if vmax else None
     res["max_grain_ke_J"] = max(kmax) if kmax else None
-    res["max_fluid_speed_m_s"] = max(umax) if umax else None
     return res
 
 
@@ -310,8 +313,13 @@ def classify(case, run_dir: Path, result: dict) -> dict:
     """One row of the map: the status, the measured maxima and the message."""
     m = measure(case, run_dir) if run_dir.exists() else {"nonfinite": []}
     v_phys, E = physical_bounds(case)
-    row = {k: m.get(k) for k in ("max_grain_speed_m_s", "max_fluid_speed_m_s", "max_courant")}
+    row = {k: m.get(k) for k in ("max_grain_speed_m_s", "max_fluid_speed_m_s", "max_courant",
+                                 "max_flux_speed_m_s")}
     row["v_phys_m_s"] = v_phys
+    # v_phys is an energy bound, loose in a viscous fluid: the speed over u_T shows more
+    u_T = case.terminal_velocity_m_s
+    row["grain_speed_over_u_T"] = (row["max_grain_speed_m_s"] / u_T
+                                   if row["max_grain_speed_m_s"] is not None else None)
     row["grain_ke_over_available"] = (m["max_grain_ke_J"] / E
                                       if m.get("max_grain_ke_J") is not None else None)
     msg = result.get("message", "")
@@ -320,7 +328,7 @@ def classify(case, run_dir: Path, result: dict) -> dict:
     elif result["kind"] == "CASEERROR":
         status = "refused"
     elif result["rc"] == 0:
-        over = [k for k in ("max_grain_speed_m_s", "max_fluid_speed_m_s")
+        over = [k for k in ("max_grain_speed_m_s", "max_fluid_speed_m_s", "max_flux_speed_m_s")
                 if row[k] is not None and row[k] > v_phys]
         if (row["grain_ke_over_available"] or 0) > 1.0:
             over.append("grain kinetic energy")
@@ -345,17 +353,22 @@ COLS = ["id", "axis", "dt_fluid_s", "dem_steps_per_exchange", "dt_dem_s", "conta
         "mu_Pa_s", "cells", "void_fraction", "dt_dem_over_dt_crit", "dt_fluid_over_tau_p",
         "courant_estimate", "max_courant", "d_over_dx", "cell_over_grain_volume",
         "guards_refuse", "guards_warn", "status", "max_grain_speed_m_s",
-        "max_fluid_speed_m_s", "v_phys_m_s", "grain_ke_over_available", "wall_s", "message"]
+        "max_fluid_speed_m_s", "max_flux_speed_m_s", "v_phys_m_s", "grain_speed_over_u_T",
+        "grain_ke_over_available",
+        "wall_s", "message"]
 
 
-def sweep(base: Base, pts: list, out: Path, echo=True) -> list:
+def sweep(base: Base, pts: list, out: Path, echo=True, reuse=False) -> list:
+    """Run (or with reuse, re-classify the finished runs in out) every point; the CSV
+    is rewritten after each."""
     from .tables import write_csv
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for i, pt in enumerate(pts):
         c = base.load(pt["set"])
         row = {"id": pt["id"], "axis": pt["axis"], **derived(c)}
-        res = run_point(base, pt, out)
+        done = out / "specs" / f"{pt['id']}.result.json"
+        res = json.loads(done.read_text()) if reuse and done.exists() else run_point(base, pt, out)
         row.update(classify(c, out / pt["id"], res))
         rows.append(row)
         write_csv(out / "stability_map.csv", COLS, rows)   # after every point: partial maps
@@ -375,7 +388,7 @@ def command(args) -> int:
     pts = points(base, quick)
     print(f"[stability] {len(pts)} runs of {base.case.name} ({base.case.n_grains} grains, "
           f"{base.case.run.end_time_s:g} s each) -> {out}", flush=True)
-    rows = sweep(base, pts, out)
+    rows = sweep(base, pts, out, reuse=bool(getattr(args, "reuse", False)))
     from postproc import stability_plot
     stability_plot.plot(rows, out / "stability_map.png")
     print(stability_plot.table(rows))

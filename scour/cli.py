@@ -228,7 +228,7 @@ def main(argv=None) -> int:
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
     b.add_argument("--reuse", action="store_true",
-                   help="exchange: re-analyse finished runs in --out instead of running again")
+                   help="exchange/stability: re-analyse finished runs in --out instead of running again")
     b.set_defaults(fn=cmd_bench)
     w = sub.add_parser("sweep", help="a parameter study: one run per row of a study table")
     w.add_argument("study", help="study file (TOML or CSV), or a name under cases/studies/")
