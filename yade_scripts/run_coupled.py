@@ -34,6 +34,8 @@ C = CASE["coupling"]
 N = C["dem_steps_per_exchange"]
 DOMAIN = CASE["domain"]
 T0 = time.time()
+SWEEP_EVERY_EXCHANGES = 5      # outlet removal / escape check of a sand bed
+SCOUR_PROGRESS_EVERY_S = 30.0  # the progress line's max scour is recomputed this often
 state = {"lost": set(), "traj": None, "t_coupling": 0.0}
 
 
@@ -54,7 +56,11 @@ def guard():
     nowhere and returns no force (MPI_PROC_NULL owner, protocol spec 3.4).
     """
     if state.get("bed") is not None:
-        state["bed"].sweep(log)
+        # A pass over every grain in Python: 3 us a grain, 7 % of the demo's wall
+        # time when run every exchange. A grain that left the box meanwhile only
+        # gets no fluid force for a few exchanges (protocol spec 3.4).
+        if (O.iter // N) % SWEEP_EVERY_EXCHANGES == 0:
+            state["bed"].sweep(log)
         return
     for b in list(fcp.getIdList()):
         pos = O.bodies[b].state.pos
@@ -90,8 +96,11 @@ def progress():
     extra = ""
     if state.get("bed") is not None:
         c = state["bed"].counts()
+        # the bed surface costs 0.3 s at 2.4e4 grains: not on every progress line
+        if time.time() - state.get("scour_at", -1e9) > SCOUR_PROGRESS_EVERY_S:
+            state["scour_now"], state["scour_at"] = bed_scour_now(), time.time()
         extra = (f", grains in bed {c['grains_in_bed']}, removed {c['grains_removed']}, "
-                 f"lost {c['grains_lost']}, max scour {bed_scour_now():.4g} m")
+                 f"lost {c['grains_lost']}, max scour {state['scour_now']:.4g} m")
     log(f"progress t = {t:.5g} / {end:.5g} s, wall {wall:.1f} s, ETA {eta:.1f} s, "
         f"iter {O.iter}, coupled {len(fcp.getIdList())}{extra}")
 
@@ -314,6 +323,7 @@ def main():
     if state["traj"] is not None:
         state["traj"].close()
     if state.get("bed") is not None:
+        state["bed"].sweep(log)        # the last grains past the outlet, before counting
         snapshot()
         write_json(os.path.join(OUT, "grain_balance.json"), state["bed"].counts())
     final = {"iterations": O.iter, "exchanges": n_exchanges, "lost_bodies": sorted(state["lost"]),
