@@ -300,6 +300,10 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     if resume_t is None and not prepared:
         prepare(case, run_dir)
     env = foam_env()
+    # Waiting MPI processes give up the core instead of busy-polling: on a shared
+    # machine this halved the per-grain exchange collectives (docs/performance.md).
+    # A value in the user's environment wins.
+    env.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
     if resume_t is not None:
         env["SCOUR_RESUME_T"] = resume_t
     if case.fluid_only:
