@@ -2,6 +2,10 @@
 ../shared/data/scour_equilibrium_references.csv (order-of-magnitude references,
 not data; the file lists their sources and limits).
 
+The formulas and coefficients are coded here (with the file's sources), so a
+checkout without ../shared still has them; the file, where present, is only read
+to list what it holds.
+
 Evaluated for a circular pile aligned with the flow: HEC-18 CSU with K1 = K2 = 1,
 K3 = 1.1 (clear water / plane bed, marked "verify" in the file), K4 = 1; Froehlich
 (1991) with Phi = 1, in analysis mode (without its '+ a' safety term); both capped
@@ -26,9 +30,12 @@ def read_references(path=REFERENCES_CSV) -> dict:
     return {r["id"]: r for r in csv.DictReader(lines)}
 
 
+KNOWN = ("sumer_fredsoe_livebed", "hec18_csu", "froehlich_1991")
+
+
 def S_over_D(pile_diameter_m: float, water_depth_m: float, froude: float, d50_m: float,
-             refs: dict) -> dict:
-    """{reference name: equilibrium S/D} for the references present in refs."""
+             refs=KNOWN) -> dict:
+    """{reference name: equilibrium S/D} for the reference ids in refs (default: all)."""
     a, y1, fr = pile_diameter_m, water_depth_m, froude
     cap = (2.4 if fr <= 0.8 else 3.0) * a
     out = {}

@@ -47,8 +47,7 @@ def _equilibrium(run_dir: Path, max_scour_m: float) -> dict:
     c = case_mod.load(run_dir / "case.json")
     n = sediment.numbers(c)
     D = c.pile.diameter_m
-    refs = equilibrium.S_over_D(D, n["water_depth_m"], n["froude"], c.grains.diameter_m,
-                                equilibrium.read_references())
+    refs = equilibrium.S_over_D(D, n["water_depth_m"], n["froude"], c.grains.diameter_m)
     sim = max_scour_m / D
     return {"simulated_S_over_D": sim, "froude": n["froude"], "shields_ratio": n["shields_ratio"],
             "references_S_over_D": refs,

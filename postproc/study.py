@@ -157,14 +157,14 @@ def write_csv(path, rows: list, columns: list) -> None:
 
 
 # ==== equilibrium references =========================================================
-def equilibrium_S_over_D(row: dict, refs: dict) -> dict:
+def equilibrium_S_over_D(row: dict, refs=equilibrium.KNOWN) -> dict:
     """postproc/equilibrium.S_over_D for a results row (D50: the model grain)."""
     return equilibrium.S_over_D(row["pile_diameter_m"], row["water_depth_m"], row["froude"],
                                 row["d50_m"], refs)
 
 
 # ==== plots ==========================================================================
-def plot_vs(path, rows: list, key: str, others: list, refs: dict) -> None:
+def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
     from .bed import _plt, _save_fig
     plt = _plt()
     fig, ax = plt.subplots(figsize=(11.5, 5))
@@ -270,7 +270,7 @@ def aggregate(study, out) -> dict:
     rows = results_rows(study, out)
     cols = ["run_id", "status", *study.keys, *DERIVED, *OUTPUTS]
     write_csv(out / "results.csv", rows, cols)
-    refs = equilibrium.read_references()
+    refs = equilibrium.KNOWN
     plots = []
     (out / "plots").mkdir(exist_ok=True)
     for key in study.keys:

@@ -23,7 +23,14 @@ def test_the_cap_of_2_4_D_below_froude_0_8_and_3_D_above():
     assert equilibrium.S_over_D(0.02, 100.0, 0.9, 1e-3, REFS)["HEC-18 CSU"] == pytest.approx(3.0)
 
 
-def test_only_the_references_in_the_file():
+def test_only_the_references_asked_for_and_all_by_default():
     assert equilibrium.S_over_D(0.02, 0.04, 0.25, 1e-3, {"hec18_csu": {}}).keys() == {"HEC-18 CSU"}
+    assert len(equilibrium.S_over_D(0.02, 0.04, 0.25, 1e-3)) == 3
     assert equilibrium.read_references("/nonexistent.csv") == {}
-    assert {"hec18_csu", "froehlich_1991"} <= equilibrium.read_references().keys()
+
+
+def test_the_coded_references_are_the_files_where_it_is_present():
+    refs = equilibrium.read_references()
+    if not refs:
+        pytest.skip(f"{equilibrium.REFERENCES_CSV} is not on this machine")
+    assert set(equilibrium.KNOWN) <= refs.keys()
