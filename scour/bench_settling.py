@@ -57,6 +57,16 @@ ALL_CASES = ("E1", "E3", "E4")
 PAPER_BOX = ["domain.min_m=[0.0,0.0,0.0]", "domain.max_m=[0.3,0.3,0.3]",
              "domain.cells=[10,10,60]", "scene.centre_m=[0.15,0.15,0.1275]"]
 
+# Our fluid fraction by the containing cell instead of the Gaussian kernel. The case
+# ties the rest of the validated model to the kernel (kernel velocity sampling ->
+# undisturbed correction -> history force), so 'centroid' also samples the velocity
+# cellPoint, without the undisturbed correction and without the history force; a
+# 15 mm sphere fills a 10 mm cell, which the cell/grain guard refuses, hence
+# allow_unstable (the bench reports what happens).
+CENTROID = ["coupling.void_fraction=centroid", "coupling.velocity_sampling=cellPoint",
+            "coupling.undisturbed_correction=none", "coupling.history_force=none",
+            "run.allow_unstable=true"]
+
 
 @dataclass
 class Setting:
@@ -67,6 +77,7 @@ class Setting:
     dem_steps: int = 50         # scourFoam: DEM steps per exchange (the coupling interval)
     domain: list = field(default_factory=list)   # extra domain/scene overrides
     note: str = ""
+    void_fraction: str = "kernel"   # scourFoam: "kernel" (validated) or "centroid"
 
     @property
     def coupling_interval(self) -> int:
@@ -74,11 +85,18 @@ class Setting:
         # sub-cycles only the collision inside it).
         return self.dem_steps if self.solver == "scourFoam" else 1
 
+    @property
+    def fluid_fraction(self) -> str:
+        # DPMFoam's alpha_c is pinned at 1 (render_dpmfoam.ALPHA_MAX_UNITY)
+        return self.void_fraction if self.solver == "scourFoam" else "alpha_c=1"
+
     def overrides(self) -> list:
         over = list(self.domain) + [f"domain.cells={list(self.cells)}",
                                     f"coupling.dt_fluid_s={self.dt_s!r}"]
         if self.solver == "scourFoam":
             over.append(f"coupling.dem_steps_per_exchange={self.dem_steps}")
+            if self.void_fraction == "centroid":
+                over += CENTROID
         return over
 
 
@@ -252,8 +270,34 @@ def run_setting(name: str, s: Setting, out: Path, extra=()) -> tuple:
     # the machine is shared: the load says how much of the wall time was waiting
     m.update(load_avg_start=load0, load_avg_end=os.getloadavg()[0])
     m.update(solver=s.solver, setting=s.label, note=s.note, mesh=_mesh(s.cells),
-             coupling_interval=s.coupling_interval, run_dir=str(d))
+             coupling_interval=s.coupling_interval, void_fraction=s.fluid_fraction,
+             run_dir=str(d))
     return m, traj
+
+
+def run_row(name: str, s: Setting, out: Path, extra=()) -> tuple:
+    """One setting as a bench row, (row, traj): a failed run gives a row with 'failed'
+    (its error) and traj None; the bench goes on."""
+    print(f"[bench] {name} {s.solver} {s.label} ({s.note}) ...", flush=True)
+    try:
+        m, traj = run_setting(name, s, out, extra)
+    except (run_mod.RunError, case_mod.CaseError, OSError) as e:
+        print(f"[bench] {name} {s.solver} {s.label} FAILED: {e}", flush=True)
+        return ({"solver": s.solver, "case": name, "setting": s.label, "mesh": _mesh(s.cells),
+                 "cells": math.prod(s.cells), "dt_s": s.dt_s, "note": s.note,
+                 "coupling_interval": s.coupling_interval, "void_fraction": s.fluid_fraction,
+                 "failed": str(e)}, None)
+    m["domain"] = " ".join(s.domain)
+    gap = m.get("gap_rms_error_d")
+    print(f"[bench] {name} {s.solver} {s.label}: wall {m['wall_s']:.1f} s, plateau "
+          f"{m['plateau_velocity_m_s']:.4f} m/s ({100 * m['plateau_rel_error']:+.1f} %), "
+          f"gap RMS {'-' if gap is None else f'{gap:.3f} d'}", flush=True)
+    return m, traj
+
+
+def cap_overrides(end_time: float | None) -> list:
+    """--end-time: cap the simulated time (one write at the end)."""
+    return [f"run.end_time_s={end_time}", f"run.write_interval_s={end_time}"] if end_time else []
 
 
 # ---- tables and figure -------------------------------------------------------
@@ -348,32 +392,19 @@ def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool 
     names = DEFAULT_CASES if which is None else (ALL_CASES if which == "all" else (which,))
     settings_fn = (paper_settings if paper_box else
                    finer_mesh_settings if fine_mesh else default_settings)
-    extra = [f"run.end_time_s={end_time}", f"run.write_interval_s={end_time}"] \
-        if end_time else []
+    extra = cap_overrides(end_time)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows, t_all = [], time.time()
     for name in names:
         trajs = {}
         for s in settings_fn(name):
-            print(f"[bench] {name} {s.solver} {s.label} ({s.note}) ...", flush=True)
-            try:
-                m, traj = run_setting(name, s, out, extra)
-            except (run_mod.RunError, OSError) as e:
-                print(f"[bench] {name} {s.solver} {s.label} FAILED: {e}", flush=True)
-                m = {"solver": s.solver, "case": name, "setting": s.label, "mesh": _mesh(s.cells),
-                     "cells": math.prod(s.cells), "dt_s": s.dt_s, "note": s.note,
-                     "coupling_interval": s.coupling_interval, "failed": str(e)}
-                rows.append(m)
-                continue
-            m["domain"] = " ".join(s.domain)
+            m, traj = run_row(name, s, out, extra)
             rows.append(m)
+            if m.get("failed"):
+                continue
             if "t_s" in traj and "gap_over_d" in traj:
                 trajs[f"{s.solver} {s.label}"] = traj
-            gap = m.get("gap_rms_error_d")
-            print(f"[bench] {name} {s.solver} {s.label}: wall {m['wall_s']:.1f} s, plateau "
-                  f"{m['plateau_velocity_m_s']:.4f} m/s ({100 * m['plateau_rel_error']:+.1f} %), "
-                  f"gap RMS {'-' if gap is None else f'{gap:.3f} d'}", flush=True)
             write_tables(rows, out)
         if trajs:
             settling.figure(trajs, name, out / name / f"settling_{name}.png",

@@ -154,6 +154,14 @@ def cmd_bench(args) -> int:
     if args.what == "stability":
         from . import bench_stability
         return bench_stability.command(args)
+    if args.pareto:
+        if args.case not in (None, "E4", "E1"):
+            raise case_mod.CaseError(f"bench settling --pareto --case {args.case!r}: E4 or E1")
+        from . import bench_pareto
+        out = Path(args.out or "runs/bench-settling-pareto")
+        rows = bench_pareto.main(args.case or "E4", out, end_time=args.end_time)
+        print(f"[bench] table: {out}/bench_pareto.md, plot: {out}/bench_pareto.png")
+        return 1 if any(r.get("failed") for r in rows) else 0
     if args.case not in (None, "E1", "E3", "E4", "all"):
         raise case_mod.CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
     from . import bench_settling
@@ -225,6 +233,9 @@ def main(argv=None) -> int:
                    help="the paper's 300 mm box, 10x10x60 cells, dt 1e-4 s, both solvers")
     b.add_argument("--fine-mesh", action="store_true",
                    help="5 mm cells (20x20x32), dt 5e-4 s, both solvers (slow: ours ~0.3 s/step)")
+    b.add_argument("--pareto", action="store_true",
+                   help="settling: run time against error over mesh, dt, coupling interval and "
+                        "fluid fraction, both solvers, one case (--case E4 (default) or E1)")
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
     b.add_argument("--reuse", action="store_true",
