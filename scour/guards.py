@@ -43,11 +43,23 @@ def _dem_step(case) -> list:
                     f"coupling.dem_steps_per_exchange or grains.contact_time_s")]
 
 
+# The stability map (docs/performance.md) had a dense viscous cloud blow up at 0.5
+# tau_p and stay bounded at 0.25 tau_p: the lone-grain tau_p overstates the limit
+# (Di Felice's voidage factor and the two-way mass loading shorten the real one).
+RELAXATION_WARN = 0.25
+
+
 def _relaxation_time(case) -> list:
     c = case.coupling
     tau = case.particle_relaxation_time_s
-    if c.dt_fluid_s <= tau:
+    if c.dt_fluid_s <= RELAXATION_WARN * tau:
         return []
+    if c.dt_fluid_s <= tau:
+        return [Finding("relaxation_time", "warn",
+                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is {c.dt_fluid_s / tau:.2f} "
+                        f"tau_p (tau_p = {tau:.4g} s): above {RELAXATION_WARN} tau_p = "
+                        f"{RELAXATION_WARN * tau:.4g} s a dense cloud blew up in the stability "
+                        f"map (docs/performance.md); a dense bed or cloud needs a smaller step")]
     return [Finding("relaxation_time", "refuse",
                     f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the explicit, "
                     f"lagged coupling: it must not exceed the particle relaxation time "

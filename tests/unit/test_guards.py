@@ -94,3 +94,14 @@ def test_launcher_names_solver_blowup(tmp_path):
     msg = run_mod._explain_failure(1, "", tmp_path, False)
     assert "non-finite U in cell 42" in msg and "time 0.35 s" in msg
     assert "no checkpoint was written" in msg
+
+
+def test_relaxation_time_warns_between_a_quarter_and_one_tau_p():
+    # stokes_settling: tau_p = 1.389e-4 s; the stability map's dense cloud blew up at 0.5
+    stokes = ROOT / "cases" / "stokes_settling"
+    c = load("coupling.dt_fluid_s=6.94e-5", "coupling.dem_steps_per_exchange=100", name=stokes)
+    warn = [f for f in guards.findings(c) if f.check == "relaxation_time"]
+    assert [f.level for f in warn] == ["warn"]
+    assert "0.50 tau_p" in warn[0].message and "3.472e-05 s" in warn[0].message
+    c = load("coupling.dt_fluid_s=3.4e-5", "coupling.dem_steps_per_exchange=100", name=stokes)
+    assert not [f for f in guards.findings(c) if f.check == "relaxation_time"]
