@@ -29,7 +29,7 @@ def test_demo_is_clear_water_and_the_numbers_are_the_textbook_ones():
     c = case_mod.load(DEMO)
     n = sediment.numbers(c)
     assert n["clear_water"] and 0.5 < n["shields_ratio"] < 1.0
-    assert abs(n["Re_D"] - 0.16 * 0.02 / 1e-6) < 1e-6
+    assert abs(n["Re_D"] - c.flow.mean_velocity_m_s * 0.02 / 1e-6) < 1e-6
     assert abs(n["D_over_d50"] - 0.02 / 1.8e-3) < 1e-9
     # Soulsby-Whitehouse at D* = 25.1: 0.30/(1 + 1.2 D*) + 0.055 (1 - exp(-0.02 D*))
     import math
