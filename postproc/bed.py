@@ -759,6 +759,11 @@ def metrics_bed(run_dir, time: str | None = None, **options) -> dict:
         "far_field_bed_change_m": _num(ff["max_abs_m"]),
         "far_field_bed_change_mean_m": _num(ff["mean_m"]),
         "far_field_bed_change_rms_m": _num(ff["rms_m"]),
+        # below the far field's current mean level (the 'undisturbed bed' of flume
+        # practice): the whole bed's settling or rise after release drops out
+        "max_scour_below_far_field_m": (_num(smax + ff["mean_m"])
+                                        if smax is not None and ff["mean_m"] is not None
+                                        else None),
         "far_field_columns": ff["columns"],
         "far_field_region": (f"column centres farther than {bed.radius_over_D:g} D from the "
                              f"pile axis and at least {g.dx:.4g} m (one column) from the "

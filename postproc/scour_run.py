@@ -1,7 +1,8 @@
 """The closing step of a sand-bed run: bed files for every snapshot and metrics.json.
 
-metrics.json keys (SI): max_scour_depth_m, max_scour_location_m [x, y],
-far_field_bed_change_m, d50_m, grains_initial, grains_in_bed, grains_removed,
+metrics.json keys (SI): max_scour_depth_m (below the initial bed level),
+max_scour_location_m [x, y], far_field_bed_change_m, max_scour_below_far_field_m
+(below the far field's level at the same time), d50_m, grains_initial, grains_in_bed, grains_removed,
 grains_lost, simulated_s, wall_s, fluid_ranks, plus the bed module's details
 (front/side/back depths, definitions) under "bed" and, under "equilibrium", the
 empirical equilibrium S/D of postproc/equilibrium.py for the run's conditions
@@ -27,6 +28,7 @@ def finish(run_dir, record: dict) -> dict:
         "max_scour_depth_m": mb["max_scour_depth_m"],
         "max_scour_location_m": mb["max_scour_location_m"],
         "far_field_bed_change_m": mb["far_field_bed_change_m"],
+        "max_scour_below_far_field_m": mb["max_scour_below_far_field_m"],
         "d50_m": case["grains"]["diameter_m"],
         **{k: balance[k] for k in ("grains_initial", "grains_in_bed", "grains_removed",
                                    "grains_lost")},

@@ -96,9 +96,11 @@ def _finish_run(c, out, rec) -> int:
     if c.scene.kind == "sand_bed":
         from postproc import scour_run
         m = scour_run.finish(out, rec)
+        below = m["max_scour_below_far_field_m"]
         print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  max scour "
               f"{m['max_scour_depth_m']:.4g} m ({m['max_scour_depth_m'] / m['d50_m']:.2f} d50) "
-              f"at {m['max_scour_location_m']}, far-field change "
+              f"at {m['max_scour_location_m']} ({_fmt(below)} m below the far field's "
+              f"current level), far-field change "
               f"{_fmt(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
               f"{m['grains_in_bed']} in bed + {m['grains_removed']} removed + "
               f"{m['grains_lost']} lost; bed files: {out}/bed/, metrics: {out}/metrics.json")

@@ -385,3 +385,19 @@ def test_without_an_initial_snapshot_the_level_is_the_bed_thickness(tmp_path, ho
     assert m["bed_level_initial_m"] == T and m["dz_reference"] == "bed level"
     # the grain tops: the surface's 0.3-0.4 d50 below them adds to the depth
     assert 3 * D50 < m["max_scour_depth_m"] < 4.5 * D50
+
+
+def test_scour_below_the_far_field_ignores_a_whole_bed_rise(tmp_path, flat, hole):
+    """A bed that rises as a whole after release (the demo's deposited bed does, by
+    about 0.5 d50) makes the scour below the initial level shallower; the scour below
+    the far field's current level keeps the hole's own depth."""
+    (tmp_path / "case.json").write_text(json.dumps(CASE))
+    write_snapshot(tmp_path / "yade" / "grains" / "0.csv", flat[0])
+    raised = dict(hole[0], z=hole[0]["z"] + 1.0 * D50)
+    write_snapshot(tmp_path / "yade" / "grains" / "1.0.csv", raised)
+    m = bed.metrics_bed(tmp_path)
+    assert m["far_field_bed_change_mean_m"] == pytest.approx(D50, abs=0.1 * D50)
+    assert m["max_scour_depth_m"] == pytest.approx(2 * D50, abs=D50)
+    assert m["max_scour_below_far_field_m"] == pytest.approx(3 * D50, abs=D50)
+    assert m["max_scour_below_far_field_m"] - m["max_scour_depth_m"] == pytest.approx(
+        D50, abs=0.1 * D50)
