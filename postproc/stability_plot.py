@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from scour import tables
+
 COLOURS = {"bounded": "tab:green", "blew-up-detected": "tab:red", "unbounded": "tab:orange",
            "failed-other": "tab:purple", "silent-NaN": "black", "hung": "tab:brown",
            "refused": "tab:gray"}
@@ -64,7 +66,5 @@ def table(rows: list) -> str:
     keys = ["dt_dem_over_dt_crit", "dt_fluid_over_tau_p", "courant_estimate", "max_courant",
             "d_over_dx", "guards_refuse", "status", "max_grain_speed_m_s",
             "max_fluid_speed_m_s", "max_flux_speed_m_s", "grain_ke_over_available", "wall_s"]
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for r in rows:
-        lines.append("| " + " | ".join([r["id"]] + [_g(r.get(k)) or "-" for k in keys]) + " |")
-    return "\n".join(lines)
+    cells = [dict(zip(cols, [r["id"]] + [_g(r.get(k)) or "-" for k in keys])) for r in rows]
+    return "\n".join(tables.markdown(cols, cells, cell=str))

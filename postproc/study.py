@@ -28,8 +28,6 @@ OUT/bed_profiles.vtm            the same as a VTK multi-block, one block per run
 """
 from __future__ import annotations
 
-import csv
-import io
 import json
 import math
 from pathlib import Path
@@ -37,6 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from scour import sediment
+from scour import tables
 from scour.atomic import write_text
 
 from . import bed, equilibrium
@@ -148,12 +147,7 @@ def _cell(v) -> str:
 
 
 def write_csv(path, rows: list, columns: list) -> None:
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(columns)
-    for r in rows:
-        w.writerow([_cell(r.get(c)) for c in columns])
-    write_text(path, buf.getvalue())
+    tables.write_csv(path, columns, rows, cell=_cell)
 
 
 # ==== equilibrium references =========================================================

@@ -134,8 +134,7 @@ def markdown(rows: list) -> list:
             q["wall_s"], q["plateau_rel_error"] = None, None
             q["setting"] = f"{q.get('setting')} (failed)"
         out.append(q)
-    return ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)] + \
-        ["| " + " | ".join(_cell(k, q.get(k)) for k in cols) + " |" for q in out]
+    return tables.markdown(cols, [{k: _cell(k, q.get(k)) for k in cols} for q in out], cell=str)
 
 
 def write_tables(rows: list, out: Path, end_time: float | None = None) -> None:

@@ -13,13 +13,14 @@ def fmt(v) -> str:
     return f"{v:.4g}" if isinstance(v, float) else ("-" if v is None else str(v))
 
 
-def write_csv(path: Path, cols: list, rows: list) -> None:
-    """rows: dicts; a missing key is an empty cell. Written atomically."""
+def write_csv(path: Path, cols: list, rows: list, cell=None) -> None:
+    """rows: dicts; a missing key is an empty cell; cell(value), if given, formats each
+    entry. Written atomically."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(cols)
     for r in rows:
-        w.writerow([r.get(k) for k in cols])
+        w.writerow([cell(r.get(k)) if cell else r.get(k) for k in cols])
     write_text(path, buf.getvalue())
 
 
