@@ -179,9 +179,9 @@ def _blowup(output: str, run_dir: Path) -> str:
                     f"to t = {times[-1] if times else '?'} s ({log.name})")
     if not what:
         return ""
-    ck = sorted((run_dir / "yade" / "checkpoints").glob("*.yade.gz"),
-                key=lambda p: float(p.name[:-8]) if not p.name.startswith(".") else -1)
-    ck = [p for p in ck if not p.name.startswith(".")]
+    # .<t>.tmp.yade.gz is a checkpoint still being written
+    ck = sorted((p for p in (run_dir / "yade" / "checkpoints").glob("*.yade.gz")
+                 if not p.name.startswith(".")), key=lambda p: float(p.name[:-len(".yade.gz")]))
     last = (f"last good checkpoint: {ck[-1].relative_to(run_dir)} (scour run --resume "
             f"{run_dir} continues from it)" if ck else "no checkpoint was written before it")
     return f"{what}; {last}"

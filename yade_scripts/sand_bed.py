@@ -447,8 +447,7 @@ def _tiled(case, tile):
                 if x + r > x1 or y + r > W or math.hypot(x - xp, y - yp) < R + r:
                     continue
                 grains.append((x, y, z, r))
-    stats = dict(stats, tile_m=[lx, ly], tile_grains=len(one), grains=len(grains),
-                 deposit_wall_s=stats["deposit_wall_s"])
+    stats = dict(stats, tile_m=[lx, ly], tile_grains=len(one), grains=len(grains))
     return grains, stats
 
 
