@@ -156,6 +156,13 @@ def cmd_bench(args) -> int:
     if args.what == "stability":
         from . import bench_stability
         return bench_stability.command(args)
+    if args.what == "scour":
+        from . import bench_scour
+        rows = bench_scour.main(args.target or bench_scour.DEFAULT_CASE,
+                                Path(args.out or "runs/bench-scour"),
+                                end_s=args.end_time or bench_scour.DEFAULT_END_S,
+                                only=args.only.split(",") if args.only else None)
+        return 1 if any(r.get("failed") for r in rows) else 0
     if args.pareto:
         if args.case not in (None, "E4", "E1"):
             raise case_mod.CaseError(f"bench settling --pareto --case {args.case!r}: E4 or E1")
@@ -216,10 +223,12 @@ def main(argv=None) -> int:
                    help="override a model setting for every case (repeatable)")
     v.set_defaults(fn=cmd_validate)
     b = sub.add_parser("bench", help="run time against error: ours and DPMFoam on one case")
-    b.add_argument("what", choices=["settling", "profile", "exchange", "stability"],
+    b.add_argument("what", choices=["settling", "profile", "exchange", "stability", "scour"],
                    help="settling: ten Cate et al. (2002) sphere settling; profile: wall-time "
                         "shares of a run (RUN_OR_CASE); exchange: exchange cost vs grain count; "
-                        "stability: stability map of time steps, stiffness, grain/cell size")
+                        "stability: stability map of time steps, stiffness, grain/cell size; "
+                        "scour: run time against error on a scour case (RUN_OR_CASE, default "
+                        "scour-demo) against a fine reference run")
     b.add_argument("target", nargs="?", metavar="RUN_OR_CASE",
                    help="profile: a finished run directory, or a case to run first")
     b.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
@@ -238,7 +247,9 @@ def main(argv=None) -> int:
     b.add_argument("--pareto", action="store_true",
                    help="settling: run time against error over mesh, dt, coupling interval and "
                         "fluid fraction, both solvers, one case (--case E4 (default) or E1)")
-    b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s")
+    b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s "
+                                                  "(scour: every run's end, default 2.5)")
+    b.add_argument("--only", help="scour: settings to run again, comma-separated")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
     b.add_argument("--reuse", action="store_true",
                    help="exchange/stability: re-analyse finished runs in --out instead of running again")
