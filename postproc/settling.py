@@ -6,6 +6,9 @@ Definitions (the same for every case and every solver):
     arrival        the first time the gap falls below 0.02 d
     gap RMS        RMS of gap/d(sim) - gap/d(exp) over the digitised points with
                    0 <= t <= the experiment's last point (its arrival)
+Where a second, independent digitisation of the trajectory is shipped (E1), the
+metrics add the gap RMS against it and the RMS between the two digitisations
+(the first interpolated at the second's points): the data's own floor.
 """
 from __future__ import annotations
 
@@ -43,6 +46,21 @@ def experiment(case: str):
     return read("trajectory"), read("velocity")
 
 
+def second_trajectory(case: str):
+    """(t, gap/d) of the second digitisation, sorted in t, or None."""
+    f = DATA / f"tencate2002_{case}_trajectory_second.csv"
+    if not f.exists():
+        return None
+    a = np.genfromtxt(_data_lines(f), delimiter=",", names=True)
+    return a[np.argsort(a["t_s"], kind="stable")]
+
+
+def _gap_rms(t, gap, ref) -> float:
+    sel = ref["t_s"] >= 0
+    return float(np.sqrt(np.mean((np.interp(ref["t_s"][sel], t, gap)
+                                  - ref["gap_over_d"][sel]) ** 2)))
+
+
 def trajectory(t, z_centre, w, d, z_floor=0.0) -> dict:
     t, z, w = (np.asarray(a, float) for a in (t, z_centre, w))
     return {"t_s": t, "z_centre_m": z, "gap_over_d": (z - z_floor - 0.5 * d) / d, "w_m_per_s": w}
@@ -61,10 +79,13 @@ def metrics(traj: dict, case: str) -> dict:
            "arrival_time_s": arrival, "gap_rms_error_d": None}
     exp_traj, _ = experiment(case)
     if exp_traj is not None:
-        sel = exp_traj["t_s"] >= 0
-        te, ge = exp_traj["t_s"][sel], exp_traj["gap_over_d"][sel]
-        gs = np.interp(te, t, gap)
-        out["gap_rms_error_d"] = float(np.sqrt(np.mean((gs - ge) ** 2)))
+        out["gap_rms_error_d"] = _gap_rms(t, gap, exp_traj)
+    second = second_trajectory(case)
+    if second is not None:
+        out["gap_rms_error_d_second_digitisation"] = _gap_rms(t, gap, second)
+        if exp_traj is not None:
+            out["gap_rms_between_digitisations_d"] = _gap_rms(
+                exp_traj["t_s"], exp_traj["gap_over_d"], second)
     return out
 
 
@@ -87,6 +108,10 @@ def figure(trajs: dict, case: str, path: Path, title: str = "") -> None:
         a2.plot(tr["t_s"], tr["w_m_per_s"], label=label)
     if exp_traj is not None:
         a1.plot(exp_traj["t_s"], exp_traj["gap_over_d"], "ko", ms=4, label="ten Cate et al. 2002")
+    second = second_trajectory(case)
+    if second is not None:
+        a1.plot(second["t_s"], second["gap_over_d"], "k^", ms=5, mfc="none",
+                label="same, second digitisation")
     if exp_vel is not None:
         a2.plot(exp_vel["t_s"], exp_vel["u_m_per_s"], "ko", ms=4, label="ten Cate et al. 2002")
     a1.set(xlabel="t (s)", ylabel="gap / d", ylim=(0, 8.5))
