@@ -9,8 +9,10 @@ same simulated time (2.5 s by default), one at a time; one thing changes per set
     dem20       20 DEM steps per exchange (DEM step halved, fluid step kept)
     fluid2.5e-3 dt_fluid 2.5e-3 s with 5 DEM steps (fluid step halved, DEM step kept)
     coarse      the pile mesh about 2.5x coarser (3,888 instead of 9,728 cells)
-    frozen1d / frozen2d   grains more than 1 / 2 d50 below the local surface frozen
-                (scene.frozen_depth_m, yade_scripts/freezing.py)
+    frozen2d    grains more than 2 d50 below the local surface frozen (scene.frozen_depth_m,
+                yade_scripts/freezing.py; 2 d50 is the smallest depth the case allows)
+freezing_pairs() sets each bed's frozen run against its unfrozen one (speed-up, change
+of the maximum scour and of the hole volume), spread() the unfrozen beds' spread.
 
 The fluid step cannot go up: the demo's 5e-3 s is at the Courant guard's limit (5.4e-3 s),
 nor the DEM step: 5e-4 s is 0.65 of the critical step (scour/guards.py refuses above).
@@ -26,7 +28,8 @@ Cost: wall_s, the coupled run's wall time (metrics.json; the bed deposition of a
 seed is not in it), and cpu_s, the children's CPU time of the whole command.
 
 Writes under OUT/: bench_scour.csv, bench_scour.md (with the Pareto fronts of wall time
-against |max scour error| and against bed RMS), bench_scour.json, bench_scour.png and
+against |max scour error| and against bed RMS, over the settings a user can choose: not
+the reference, not the other beds, which are drawn as the noise floor), bench_scour.json, bench_scour.png and
 runs/<setting>/ (ordinary run directories). A setting whose run finished (metrics.json
 present) is not run again: the bench resumes; --only re-runs named settings.
 """
@@ -62,11 +65,10 @@ SETTINGS = [      # (label, overrides, what it is); the reference first
      "fluid step halved, DEM step kept"),
     ("coarse", COARSE_MESH, "pile mesh ~2.5x coarser"),
     ("frozen2d", ["scene.frozen_depth_m=3.6e-3"], "freezing below 2 d50"),
-    ("frozen1d", ["scene.frozen_depth_m=1.8e-3"], "freezing below 1 d50"),
 ]
 CSV_COLUMNS = ["setting", "cells", "dt_fluid_s", "dt_dem_s", "frozen_depth_m", "seed",
-               "wall_s", "cpu_s", "max_scour_m", "max_scour_rel_error", "bed_rms_d50",
-               "near_rms_d50"]
+               "wall_s", "cpu_s", "max_scour_m", "max_scour_rel_error", "hole_volume_rel_error",
+               "bed_rms_d50", "near_rms_d50"]
 
 
 def _abs_scour(r):
@@ -118,6 +120,7 @@ def run_setting(case: str, label: str, overrides: list, out: Path, end_s: float)
             "command_wall_s": t.get("command_wall_s"), "load_avg_end": t.get("load_avg_end"),
             "max_scour_m": m["max_scour_depth_m"],
             "max_scour_below_far_field_m": m.get("max_scour_below_far_field_m"),
+            "hole_volume_m3": m["bed"].get("scour_hole_volume_m3"),
             "simulated_s": m["simulated_s"], "grains_lost": m["grains_lost"]}
 
 
@@ -152,12 +155,49 @@ def add_errors(rows: list) -> None:
                              f"reference's {dz_ref.shape}")
         diff = (dz - dz_ref) / d50
         r["max_scour_rel_error"] = r["max_scour_m"] / ref["max_scour_m"] - 1
+        if r.get("hole_volume_m3") and ref.get("hole_volume_m3"):
+            r["hole_volume_rel_error"] = r["hole_volume_m3"] / ref["hole_volume_m3"] - 1
         r["bed_rms_d50"] = _rms(diff)
         r["near_rms_d50"] = _rms(diff[near])
 
 
+def freezing_pairs(rows: list) -> list:
+    """Per bed (seed) with an unfrozen and a 2 d50-frozen run: the speed-up and the
+    change of the maximum scour (below the initial level and below the far field's)."""
+    by = {r["setting"]: r for r in rows if not r.get("failed")}
+    pairs = [("base", "frozen2d"), ("seed2", "seed2_frozen2d"), ("seed3", "seed3_frozen2d")]
+    out = []
+    for off, on in pairs:
+        if off in by and on in by:
+            a, b = by[off], by[on]
+            ff = [x.get("max_scour_below_far_field_m") for x in (a, b)]
+            out.append({"seed": a.get("seed"), "wall_off_s": a["wall_s"], "wall_on_s": b["wall_s"],
+                        "speed_up": a["wall_s"] / b["wall_s"],
+                        "max_scour_off_m": a["max_scour_m"], "max_scour_on_m": b["max_scour_m"],
+                        "max_scour_change": b["max_scour_m"] / a["max_scour_m"] - 1,
+                        "hole_volume_change": (b["hole_volume_m3"] / a["hole_volume_m3"] - 1
+                                               if a.get("hole_volume_m3") and b.get("hole_volume_m3")
+                                               else None),
+                        "below_far_field_change": (ff[1] / ff[0] - 1) if all(ff) else None})
+    return out
+
+
+def spread(rows: list, key: str = "max_scour_m") -> dict | None:
+    """Mean and sample standard deviation of key over the unfrozen beds."""
+    v = [r[key] for r in rows if not r.get("failed") and r["setting"] in ("base", "seed2", "seed3")
+         and r.get(key) is not None]
+    if len(v) < 2:
+        return None
+    return {"n": len(v), "mean": float(np.mean(v)), "std": float(np.std(v, ddof=1))}
+
+
+def _is_option(r) -> bool:
+    """A setting a user can choose: not the reference, not another bed (the noise)."""
+    return not r.get("failed") and r["setting"] != "reference" and not r["setting"].startswith("seed")
+
+
 def mark_fronts(rows: list) -> None:
-    ok = [r for r in rows if not r.get("failed") and r["setting"] != "reference"]
+    ok = [r for r in rows if _is_option(r)]
     for key, fn in ERRORS.items():
         on = {id(ok[i]) for i in bench_pareto.pareto_front(ok, fn)}
         for r in rows:
@@ -167,7 +207,7 @@ def mark_fronts(rows: list) -> None:
 def _cell(k, v):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "-"
-    if k == "max_scour_rel_error":
+    if k in ("max_scour_rel_error", "hole_volume_rel_error"):
         return f"{100 * v:+.1f} %"
     if k == "max_scour_m":
         return f"{1e3 * v:.2f} mm"
@@ -178,6 +218,18 @@ def _cell(k, v):
     if k.startswith("front_"):
         return "yes" if v else ""
     return tables.fmt(v)
+
+
+def _pair_cell(k, v):
+    if v is None:
+        return "-"
+    if k.endswith("_m"):
+        return f"{1e3 * v:.2f} mm"
+    if k.endswith("_change"):
+        return f"{100 * v:+.1f} %"
+    if k == "speed_up":
+        return f"{v:.2f}x"
+    return _cell(k, v)
 
 
 def write_tables(rows: list, out: Path, end_s: float, case: str) -> None:
@@ -191,9 +243,23 @@ def write_tables(rows: list, out: Path, end_s: float, case: str) -> None:
     for r in rows:
         if r.get("failed"):
             lines.append(f"- {r['setting']} failed: {r['failed']}")
+    pairs = freezing_pairs(rows)
+    if pairs:
+        pc = ["seed", "wall_off_s", "wall_on_s", "speed_up", "max_scour_off_m",
+              "max_scour_on_m", "max_scour_change", "below_far_field_change", "hole_volume_change"]
+        lines += ["", "Freezing below 2 d50, bed by bed:", ""]
+        lines += tables.markdown(pc, [{k: _pair_cell(k, p.get(k)) for k in pc} for p in pairs],
+                                 cell=str)
+    for key in ("max_scour_m", "max_scour_below_far_field_m", "hole_volume_m3"):
+        sp = spread(rows, key)
+        if sp:
+            unit, f = ("mm3", 1e9) if key.endswith("m3") else ("mm", 1e3)
+            lines.append(f"- {key} over {sp['n']} unfrozen beds: mean {f * sp['mean']:.2f} {unit}, "
+                         f"std {f * sp['std']:.2f} {unit} ({100 * sp['std'] / sp['mean']:.0f} %)")
     write_text(out / "bench_scour.md", "\n".join(lines) + "\n")
-    write_json(out / "bench_scour.json", {"case": case, "end_time_s": end_s, "rows": rows},
-               default=str)
+    write_json(out / "bench_scour.json", {"case": case, "end_time_s": end_s, "rows": rows,
+                                          "freezing_pairs": pairs,
+                                          "spread_max_scour": spread(rows)}, default=str)
 
 
 def figure(rows: list, path: Path, title: str) -> None:
@@ -207,7 +273,7 @@ def figure(rows: list, path: Path, title: str) -> None:
     seed = next((r for r in ok if r["setting"] == "seed2"), None)
     for ax, (key, ylabel, scale) in zip(axes, panels):
         fn = ERRORS[key]
-        sel = [r for r in ok if r["setting"] != "reference"]
+        sel = [r for r in ok if _is_option(r)]
         ax.plot([r["wall_s"] for r in sel], [scale * fn(r) for r in sel], "o", color="tab:blue")
         for r in sel:
             ax.annotate(r["setting"], (r["wall_s"], scale * fn(r)), fontsize=8,

@@ -15,7 +15,14 @@ and neighbours have no moving grain left at all. A woken grain gets the group
 mask 1 and dynamic = True; the collider is replaced by a fresh one, so the pairs
 with its frozen neighbours, never created so far, are found at once.
 
-Grains never freeze again: scour only takes the surface down.
+Grains never freeze again: scour only takes the surface down. Nothing wakes while
+the spin-up holds the bed (``paused``): its contact loop is off then.
+
+Why only deep grains, decided at the start: the collider never creates a pair of
+two static bodies, but a contact that exists stays. YADE 2023.02a's
+``O.interactions.erase`` only resets a real contact, which the next step makes real
+again while the two spheres overlap, so grains frozen later (resting grains "put to
+sleep") would keep their contacts in the loop. Measured: docs/performance.md.
 """
 import math
 
@@ -39,6 +46,7 @@ class Freezer:
         self.collider = collider
         self.log = log
         self.woken = 0
+        self.paused = False       # set while the spin-up holds every grain
         # frozen = grains (spheres) that carry the static mask bit
         grains = [b for b in O.bodies
                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
@@ -52,7 +60,7 @@ class Freezer:
 
     def wake(self):
         """Wake the frozen grains the surface has come down to; returns how many."""
-        if not self.frozen:
+        if self.paused or not self.frozen:
             return 0
         top = {}
         frozen = set(self.frozen)

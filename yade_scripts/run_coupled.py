@@ -173,8 +173,19 @@ def resume_state():
     return meta
 
 
+def hold_contacts(dead):
+    """While every grain is held (the spin-up) no contact can change: the contact
+    loop and the collider are switched off, and on again at the release."""
+    for e in O.engines:
+        if e.label in ("contacts", "collider"):
+            e.dead = dead
+
+
 def release():
     """End of the spin-up: the grains move from here on."""
+    hold_contacts(False)
+    if state.get("freezer") is not None:
+        state["freezer"].paused = False
     for b in state.pop("held", []):
         body = O.bodies[b]
         if body is not None:
@@ -194,6 +205,8 @@ def start_freezing():
     collider = next(e for e in O.engines if e.label == "collider")
     sand_bed.exclude_frozen_pairs(collider)
     state["freezer"] = freezing.Freezer(CASE, collider, log)
+    # no grain wakes while the spin-up holds the bed (its contacts are off)
+    state["freezer"].paused = bool(state.get("held"))
     every = N * freezing.WAKE_EVERY_EXCHANGES
     O.engines = O.engines + [PyRunner(command="state['freezer'].wake()", iterPeriod=every,
                                       initRun=False, label="wake")]
@@ -272,6 +285,7 @@ def main():
         if resumed is not None:
             if resumed.get("held") and resumed["release_iter"] > O.iter:
                 state["held"], state["release_iter"] = resumed["held"], resumed["release_iter"]
+                hold_contacts(True)
                 O.engines = O.engines + [PyRunner(command="release()",
                                                   firstIterRun=resumed["release_iter"],
                                                   iterPeriod=10 ** 9, label="release")]
@@ -282,6 +296,7 @@ def main():
             for b in held:
                 O.bodies[b].dynamic = False
             state["held"] = held
+            hold_contacts(True)
             at = O.iter + N * int(math.ceil(spin / C["dt_fluid_s"]))
             state["release_iter"] = at
             O.engines = O.engines + [PyRunner(command="release()", firstIterRun=at,

@@ -52,11 +52,12 @@ def test_errors_against_the_reference(fake):
 
 def test_fronts_leave_out_the_reference_and_failures(fake):
     rows = {r["setting"]: r for r in b.main(out=fake)}
-    # |max scour error|: frozen2d (200 s, 25 %), base (400 s, 10 %), seed2 (410 s, 5 %)
+    # |max scour error|: frozen2d (200 s, 25 %), base (400 s, 10 %); seed2 is another
+    # bed (the noise floor), not a setting: never on a front
     assert [k for k in ("base", "seed2", "frozen2d") if rows[k]["front_max_scour"]] == \
-        ["base", "seed2", "frozen2d"]
+        ["base", "frozen2d"]
     # bed RMS: frozen2d (200 s, 0.46 d50) is cheaper and closer than base (400 s, 0.5)
-    assert rows["frozen2d"]["front_bed_rms"] and rows["seed2"]["front_bed_rms"]
+    assert rows["frozen2d"]["front_bed_rms"] and not rows["seed2"]["front_bed_rms"]
     assert not rows["base"]["front_bed_rms"]
     assert not rows["reference"]["front_max_scour"] and not rows["broken"]["front_bed_rms"]
 
@@ -75,3 +76,22 @@ def test_tables_written(fake):
 def test_unknown_only_label_is_refused(fake):
     with pytest.raises(ValueError, match="bench scour --only 'nope'"):
         b.main(out=fake, only=["nope"])
+
+
+def test_freezing_pairs_and_spread():
+    rows = [{"setting": "base", "seed": 1, "wall_s": 400.0, "max_scour_m": 4e-3,
+             "max_scour_below_far_field_m": 5e-3},
+            {"setting": "frozen2d", "wall_s": 200.0, "max_scour_m": 3.8e-3,
+             "max_scour_below_far_field_m": 5.5e-3},
+            {"setting": "seed2", "seed": 2, "wall_s": 420.0, "max_scour_m": 5e-3},
+            {"setting": "seed2_frozen2d", "failed": "exit 1"},
+            {"setting": "seed3", "seed": 3, "wall_s": 410.0, "max_scour_m": 6e-3}]
+    pairs = b.freezing_pairs(rows)
+    assert len(pairs) == 1                      # seed 2's frozen run failed, seed 3 has none
+    p = pairs[0]
+    assert p["speed_up"] == pytest.approx(2.0)
+    assert p["max_scour_change"] == pytest.approx(-0.05)
+    assert p["below_far_field_change"] == pytest.approx(0.1)
+    sp = b.spread(rows)
+    assert sp["n"] == 3 and sp["mean"] == pytest.approx(5e-3)
+    assert sp["std"] == pytest.approx(1e-3)     # sample std of 4, 5, 6 mm
