@@ -70,13 +70,17 @@ def settings(case: str) -> list:
 
 # ---- the front and the tables -------------------------------------------------
 
-def _abs_plateau(r):
-    v = r.get("plateau_rel_error")
-    return None if v is None else abs(v)
+def error_of(key: str, absolute: bool = False):
+    """The error a front is drawn against: row -> row[key] (its size if absolute), or
+    None where the row has none. Shared with the scour bench (bench_scour.py)."""
+    def error(r):
+        v = r.get(key)
+        return None if v is None else (abs(v) if absolute else v)
+    return error
 
 
-def _gap(r):
-    return r.get("gap_rms_error_d")
+_abs_plateau = error_of("plateau_rel_error", absolute=True)
+_gap = error_of("gap_rms_error_d")
 
 
 ERRORS = {"plateau": _abs_plateau, "gap": _gap}

@@ -71,16 +71,8 @@ CSV_COLUMNS = ["setting", "cells", "dt_fluid_s", "dt_dem_s", "frozen_depth_m", "
                "bed_rms_d50", "near_rms_d50"]
 
 
-def _abs_scour(r):
-    v = r.get("max_scour_rel_error")
-    return None if v is None else abs(v)
-
-
-def _bed_rms(r):
-    return r.get("bed_rms_d50")
-
-
-ERRORS = {"max_scour": _abs_scour, "bed_rms": _bed_rms}
+ERRORS = {"max_scour": bench_pareto.error_of("max_scour_rel_error", absolute=True),
+          "bed_rms": bench_pareto.error_of("bed_rms_d50")}
 
 
 def run_setting(case: str, label: str, overrides: list, out: Path, end_s: float) -> dict:
@@ -130,8 +122,7 @@ def bed_change(run_dir):
     br = bed.BedRun(run_dir)
     if br.z0 is None:
         raise ValueError(f"{run_dir}: no t = 0 snapshot, the bed change is undefined")
-    z = br.surface(br.names[-1])
-    return z - br.z0, br.d50, bed.near_pile_mask(br.grid, br.pile)
+    return br.dz(br.surface(br.names[-1])), br.d50, bed.near_pile_mask(br.grid, br.pile)
 
 
 def _rms(a) -> float:
@@ -161,30 +152,43 @@ def add_errors(rows: list) -> None:
         r["near_rms_d50"] = _rms(diff[near])
 
 
+FROZEN = "frozen2d"       # the frozen setting; "<bed>_frozen2d" is the same on another bed
+
+
+def _change(a: dict, b: dict, key: str):
+    """b[key] / a[key] - 1, or None where either is missing."""
+    return b[key] / a[key] - 1 if a.get(key) and b.get(key) else None
+
+
 def freezing_pairs(rows: list) -> list:
-    """Per bed (seed) with an unfrozen and a 2 d50-frozen run: the speed-up and the
-    change of the maximum scour (below the initial level and below the far field's)."""
+    """Per bed with an unfrozen and a 2 d50-frozen run ("base" and "frozen2d", or
+    "<bed>" and "<bed>_frozen2d"): the speed-up and the change of the maximum scour
+    (below the initial level and below the far field's) and of the hole volume."""
     by = {r["setting"]: r for r in rows if not r.get("failed")}
-    pairs = [("base", "frozen2d"), ("seed2", "seed2_frozen2d"), ("seed3", "seed3_frozen2d")]
     out = []
-    for off, on in pairs:
-        if off in by and on in by:
-            a, b = by[off], by[on]
-            ff = [x.get("max_scour_below_far_field_m") for x in (a, b)]
-            out.append({"seed": a.get("seed"), "wall_off_s": a["wall_s"], "wall_on_s": b["wall_s"],
-                        "speed_up": a["wall_s"] / b["wall_s"],
-                        "max_scour_off_m": a["max_scour_m"], "max_scour_on_m": b["max_scour_m"],
-                        "max_scour_change": b["max_scour_m"] / a["max_scour_m"] - 1,
-                        "hole_volume_change": (b["hole_volume_m3"] / a["hole_volume_m3"] - 1
-                                               if a.get("hole_volume_m3") and b.get("hole_volume_m3")
-                                               else None),
-                        "below_far_field_change": (ff[1] / ff[0] - 1) if all(ff) else None})
+    for on in by:
+        if not on.endswith(FROZEN):
+            continue
+        off = "base" if on == FROZEN else on[:-len("_" + FROZEN)]
+        if off not in by:
+            continue
+        a, b = by[off], by[on]
+        out.append({"seed": a.get("seed"), "wall_off_s": a["wall_s"], "wall_on_s": b["wall_s"],
+                    "speed_up": a["wall_s"] / b["wall_s"],
+                    "max_scour_off_m": a["max_scour_m"], "max_scour_on_m": b["max_scour_m"],
+                    "max_scour_change": _change(a, b, "max_scour_m"),
+                    "hole_volume_change": _change(a, b, "hole_volume_m3"),
+                    "below_far_field_change": _change(a, b, "max_scour_below_far_field_m")})
     return out
 
 
+def _unfrozen_bed(label: str) -> bool:
+    return label == "base" or (label.startswith("seed") and FROZEN not in label)
+
+
 def spread(rows: list, key: str = "max_scour_m") -> dict | None:
-    """Mean and sample standard deviation of key over the unfrozen beds."""
-    v = [r[key] for r in rows if not r.get("failed") and r["setting"] in ("base", "seed2", "seed3")
+    """Mean and sample standard deviation of key over the unfrozen beds (base, seed*)."""
+    v = [r[key] for r in rows if not r.get("failed") and _unfrozen_bed(r["setting"])
          and r.get(key) is not None]
     if len(v) < 2:
         return None
