@@ -301,6 +301,19 @@ def figure(rows: list, path: Path, title: str) -> None:
     plt.close(fig)
 
 
+def check_settings(case: str, end_s: float) -> None:
+    """Every setting's case through the case loader's refusals (scour/case.py) before
+    anything is launched: a bad case name, end time or override is refused at once,
+    naming the setting, instead of failing run after run."""
+    from .cli import resolve_case
+    path = resolve_case(case)
+    for label, overrides, _ in SETTINGS:
+        try:
+            case_mod.load(path, list(overrides) + [f"run.end_time_s={end_s!r}"])
+        except case_mod.CaseError as e:
+            raise case_mod.CaseError(f"bench scour, setting {label!r}: {e}") from None
+
+
 def main(case: str = DEFAULT_CASE, out: Path | str = "runs/bench-scour",
          end_s: float = DEFAULT_END_S, only=None) -> list:
     """Run (or resume) every setting, then the errors, tables and figure; returns rows.
@@ -313,6 +326,7 @@ def main(case: str = DEFAULT_CASE, out: Path | str = "runs/bench-scour",
         if lab not in labels:
             raise ValueError(f"bench scour --only {lab!r}: one of {', '.join(labels)}")
         shutil.rmtree(out / "runs" / lab, ignore_errors=True)
+    check_settings(case, end_s)
     rows, t_all = [], time.time()
     for label, overrides, note in SETTINGS:
         r = run_setting(case, label, overrides, out, end_s)

@@ -32,6 +32,7 @@ def fake(monkeypatch, tmp_path):
                 "max_scour_m": SCOUR[label], "seed": 2 if label == "seed2" else 1}
 
     monkeypatch.setattr(b, "run_setting", run_setting)
+    monkeypatch.setattr(b, "check_settings", lambda case, end_s: None)
     monkeypatch.setattr(b, "bed_change", lambda rdir: (BEDS[rdir], D50, NEAR))
     monkeypatch.setattr(b, "figure", lambda rows, path, title: path.write_text("png"))
     return tmp_path
@@ -95,3 +96,12 @@ def test_freezing_pairs_and_spread():
     sp = b.spread(rows)
     assert sp["n"] == 3 and sp["mean"] == pytest.approx(5e-3)
     assert sp["std"] == pytest.approx(1e-3)     # sample std of 4, 5, 6 mm
+
+
+def test_bad_input_is_refused_before_any_run():
+    from scour.case import CaseError
+    with pytest.raises(CaseError, match="run.end_time_s"):
+        b.check_settings("scour-demo", -1.0)
+    with pytest.raises(CaseError, match="not found"):
+        b.check_settings("no-such-case", 2.5)
+    b.check_settings("scour-demo", 2.5)          # the shipped settings are all valid
