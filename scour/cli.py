@@ -57,6 +57,10 @@ def cmd_check(args) -> int:
           f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s; "
           f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
           f"St {c.stokes_number:.3g})")
+    from . import lag_stability
+    r = lag_stability.analyse(c)
+    print(f"case {c.name}: drag exchange: fluid fraction {r.eps:.3g} ({r.where}), slip gain "
+          f"{r.factor:.3g} per exchange, dt_fluid limit {r.dt_limit_s:.4g} s")
     return 0
 
 

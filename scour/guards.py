@@ -4,7 +4,8 @@ Four checks keep a case inside the region where the explicit, lagged DEM-CFD sch
 is stable (Case.check() calls enforce(); `scour check` / `scour run` print warnings()):
 
 - ``dem_step``: the DEM step against the contact's critical step (Case.dem_critical_step_s);
-- ``relaxation_time``: the exchange interval (CFD step) against the grains' relaxation time;
+- ``relaxation_time``: the exchange interval (CFD step) against the relaxation time of the
+  grains and their share of fluid in the scene's densest state (lag_stability.py);
 - ``cfl``: the CFD step against the Courant limit run.cfl_max (Case.courant());
 - ``cell_grain``: the cell/grain volume ratio against the fluid-fraction method: with
   ``centroid`` a lone grain must not push its cell's eps to the floor, and with
@@ -20,6 +21,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from . import lag_stability
 from .case import CaseError
 
 
@@ -43,27 +45,32 @@ def _dem_step(case) -> list:
                     f"coupling.dem_steps_per_exchange or grains.contact_time_s")]
 
 
-# The stability map (docs/performance.md) had a dense viscous cloud blow up at 0.5
-# tau_p and stay bounded at 0.25 tau_p: the lone-grain tau_p overstates the limit
-# (Di Felice's voidage factor and the two-way mass loading shorten the real one).
-RELAXATION_WARN = 0.25
+# The slip's gain per exchange G (scour/lag_stability.py) below this rings for
+# more than a few exchanges: a warning, not a refusal (the stability map's dense
+# cloud stayed bounded at G = -0.42 and blew up at G = -1.85).
+RINGING_WARN = -0.5
 
 
 def _relaxation_time(case) -> list:
     c = case.coupling
-    tau = case.particle_relaxation_time_s
-    if c.dt_fluid_s <= RELAXATION_WARN * tau:
-        return []
-    if c.dt_fluid_s <= tau:
+    r = lag_stability.analyse(case)
+    basis = (f"for this scene (fluid fraction {r.eps:.3g}: {r.where}; coupling.drag = "
+             f"'{c.drag}', coupling.drag_treatment = '{c.drag_treatment}'; relaxation time of "
+             f"the smallest grain tau_p = {r.tau_grain_s:.4g} s, of its fluid share "
+             f"{r.tau_fluid_s:.4g} s, at the slip {r.slip_m_s:.3g} m/s that carries its weight)")
+    if r.growing:
+        return [Finding("relaxation_time", "refuse",
+                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the lagged "
+                        f"drag exchange {basis}: the slip grows by {-r.factor:.3g}x and flips sign "
+                        f"every exchange; allowed range (0, {r.dt_limit_s:.4g}) s")]
+    if r.factor < RINGING_WARN:
         return [Finding("relaxation_time", "warn",
-                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is {c.dt_fluid_s / tau:.2f} "
-                        f"tau_p (tau_p = {tau:.4g} s): above {RELAXATION_WARN} tau_p = "
-                        f"{RELAXATION_WARN * tau:.4g} s a dense cloud blew up in the stability "
-                        f"map (docs/performance.md); a dense bed or cloud needs a smaller step")]
-    return [Finding("relaxation_time", "refuse",
-                    f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the explicit, "
-                    f"lagged coupling: it must not exceed the particle relaxation time "
-                    f"tau_p = {tau:.4g} s; allowed range (0, {tau:.4g}] s")]
+                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is {c.dt_fluid_s / r.dt_limit_s:.2f} "
+                        f"of the lagged drag exchange's stability limit {r.dt_limit_s:.4g} s "
+                        f"{basis}: the slip overshoots and rings (gain {r.factor:.2f} per "
+                        f"exchange); below {RINGING_WARN} the stability map's dense cloud came "
+                        f"close to blowing up (docs/performance.md)")]
+    return []
 
 
 def _cfl(case) -> list:

@@ -1,8 +1,10 @@
 """Stability guards before launch (scour/guards.py) and the launcher's blow-up message."""
+import math
+
 import pytest
 
 from scour import case as case_mod
-from scour import guards
+from scour import drag_laws, guards, lag_stability
 from scour import run as run_mod
 from conftest import ROOT
 
@@ -96,12 +98,63 @@ def test_launcher_names_solver_blowup(tmp_path):
     assert "no checkpoint was written" in msg
 
 
-def test_relaxation_time_warns_between_a_quarter_and_one_tau_p():
-    # stokes_settling: tau_p = 1.389e-4 s; the stability map's dense cloud blew up at 0.5
+def test_relaxation_time_limit_is_twice_tau_p_for_a_lone_grain():
+    # stokes_settling: a lone 1 mm grain, tau_p = 1.389e-4 s; the lagged explicit
+    # exchange multiplies the slip by 1 - dt/tau_p: unstable beyond 2 tau_p
     stokes = ROOT / "cases" / "stokes_settling"
-    c = load("coupling.dt_fluid_s=6.94e-5", "coupling.dem_steps_per_exchange=100", name=stokes)
-    warn = [f for f in guards.findings(c) if f.check == "relaxation_time"]
-    assert [f.level for f in warn] == ["warn"]
-    assert "0.50 tau_p" in warn[0].message and "3.472e-05 s" in warn[0].message
-    c = load("coupling.dt_fluid_s=3.4e-5", "coupling.dem_steps_per_exchange=100", name=stokes)
+    c = load("coupling.dt_fluid_s=2.7e-4", "coupling.dem_steps_per_exchange=100", name=stokes)
+    (f,) = [f for f in guards.findings(c) if f.check == "relaxation_time"]
+    assert f.level == "warn" and "rings" in f.message
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.dt_fluid_s=2.85e-4", "coupling.dem_steps_per_exchange=100", name=stokes)
+    msg = str(e.value)
+    assert "tau_p = 0.0001389 s" in msg and "allowed range (0, 0.0002777) s" in msg   # 2 tau_p, less its fluid share
+    c = load("coupling.dt_fluid_s=6.9e-5", "coupling.dem_steps_per_exchange=100", name=stokes)
     assert not [f for f in guards.findings(c) if f.check == "relaxation_time"]
+
+
+CLOUD = ROOT / "cases" / "settling_cloud"
+MAP_CLOUD = ("fluid.mu_Pa_s=0.02", "coupling.dem_steps_per_exchange=50")
+
+
+def test_relaxation_guard_reproduces_the_stability_map_cloud():
+    """The stability map's dense viscous cloud (`scour bench stability`,
+    docs/performance.md) stayed bounded at dt = 3.5e-4 s and blew up at 7e-4 s; the
+    lone-grain tau_p (1.4e-3 s) would allow both. With the lattice's fluid fraction
+    and mass loading the guard passes the first and refuses the second."""
+    c = load(*MAP_CLOUD, "coupling.dt_fluid_s=3.5e-4", name=CLOUD)
+    assert not [f for f in guards.findings(c) if f.check == "relaxation_time"]
+    assert c.particle_relaxation_time_s > 7e-4
+    with pytest.raises(case_mod.CaseError) as e:
+        load(*MAP_CLOUD, "coupling.dt_fluid_s=7e-4", name=CLOUD)
+    msg = str(e.value)
+    assert "fluid fraction 0.697" in msg and "floor_layer lattice" in msg and "'DiFelice'" in msg
+
+
+def test_semi_implicit_drag_moves_the_limit_and_demo_stays_quiet():
+    demo = ROOT / "cases" / "scour-demo"
+    c = load(name=demo)
+    assert not [f for f in guards.findings(c) if f.check == "relaxation_time"]
+    explicit = load("coupling.drag_treatment=explicit", name=demo)
+    (f,) = [f for f in guards.findings(explicit) if f.check == "relaxation_time"]
+    assert f.level == "warn" and "deposited sand bed" in f.message
+    r_semi, r_exp = lag_stability.analyse(c), lag_stability.analyse(explicit)
+    # explicit: 2 / (1/tau_p + 1/tau_f); semi-implicit lies between tau_p and 2 tau_p
+    assert r_exp.dt_limit_s == pytest.approx(2 / (1 / r_exp.tau_grain_s + 1 / r_exp.tau_fluid_s))
+    assert r_semi.tau_grain_s < r_semi.dt_limit_s < 2 * r_semi.tau_grain_s
+    a = r_semi.dt_limit_s / r_semi.tau_fluid_s
+    assert 1 / (1 + a) - r_semi.dt_limit_s / r_semi.tau_grain_s == pytest.approx(-1.0, abs=1e-9)
+
+
+def test_drag_law_mirror_crowding_and_stiffness():
+    d, nu, rho = 1e-3, 1e-6, 1000.0
+    k1 = drag_laws.coefficient_N_s_m("DiFelice", d, 1e-9, 1.0, nu, rho)
+    k4 = drag_laws.coefficient_N_s_m("DiFelice", d, 1e-9, 0.4, nu, rho)
+    assert k1 == pytest.approx(2.88 * math.pi * rho * nu * d, rel=1e-3)   # 4.8^2/8 of Stokes
+    assert k4 / k1 == pytest.approx(0.4 ** -2.7, rel=1e-3)                # eps^(1 - chi), chi 3.7
+    w = drag_laws.balancing_slip_m_s("SchillerNaumann", d, 1.0, nu, rho, 1e-5)
+    assert drag_laws.force_N("SchillerNaumann", d, w, 1.0, nu, rho) == pytest.approx(1e-5)
+    assert drag_laws.stiffness_N_s_m("SchillerNaumann", d, w, 1.0, nu, rho) > \
+        drag_laws.coefficient_N_s_m("SchillerNaumann", d, w, 1.0, nu, rho)
+    with pytest.raises(ValueError, match="unknown drag law"):
+        drag_laws.coefficient_N_s_m("Bogus", d, w, 1.0, nu, rho)
