@@ -234,6 +234,13 @@ class Scene(Section):
                                    "are frozen: not integrated, no contacts among them, still "
                                    "seen by the fluid; they wake when the local surface comes "
                                    "this close (yade_scripts/freezing.py; 0: none frozen)")
+    sleep_move_d50: float = si("1", 0.0, lo=0.0, hi=0.1,
+                               doc="sand_bed: a grain that moved less than this (in d50) over a "
+                                   "check interval (0.05 s), twice running, with nothing moving "
+                                   "more in the 3 x 3 columns around it, sleeps: static, no "
+                                   "contacts with other static grains, still seen by the fluid; "
+                                   "it wakes when a grain next to it moves "
+                                   "(yade_scripts/freezing.py; 0: off)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
     bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "
@@ -519,6 +526,10 @@ class Case:
                 f"and the densities; allowed: within a factor 2")
         if self.scene.kind == "sand_bed":   # geometry and grain size before the steps
             self._check_sand_bed()
+        elif self.scene.sleep_move_d50 > 0:
+            raise CaseError(f"scene.sleep_move_d50 = {self.scene.sleep_move_d50:g} puts resting "
+                            f"grains of a sand bed to sleep, but scene.kind = "
+                            f"'{self.scene.kind}': allowed 0 here")
         from . import guards   # stability limits: one place, with numbers
         guards.enforce(self, ("dem_step", "relaxation_time"))
         self._check_channel()

@@ -18,11 +18,24 @@ with its frozen neighbours, never created so far, are found at once.
 Grains never freeze again: scour only takes the surface down. Nothing wakes while
 the spin-up holds the bed (``paused``): its contact loop is off then.
 
-Why only deep grains, decided at the start: the collider never creates a pair of
-two static bodies, but a contact that exists stays. YADE 2023.02a's
-``O.interactions.erase`` only resets a real contact, which the next step makes real
-again while the two spheres overlap, so grains frozen later (resting grains "put to
-sleep") would keep their contacts in the loop. Measured: docs/performance.md.
+Sleeping (scene.sleep_move_d50 > 0): a moving grain that moved less than
+sleep_move_d50 * d50 over a check interval, twice running, with no grain moving more
+than that in its own and the 8 neighbouring columns, is put to sleep: static like a
+frozen grain, and group mask 1 | STATIC_MASK | SLEEP_MASK. It wakes as soon as a
+grain in those 9 columns moves more than the threshold (the activity spreads a
+column per check, 2 d50 per 0.05 s), or by the depth rule. Sleepers count as the
+bed surface for the depth rule.
+
+Dropping the contacts among static grains: the collider never creates a pair of
+two static bodies (the group mask), but a contact that exists stays, and YADE
+2023.02a's ``O.interactions.erase`` only resets it; the next step makes it real
+again while the two spheres overlap (erase + insertAtId of a copy does no better:
+the container keeps the old pair). So when grains fall asleep the freezer resets each
+of their contacts with another static body, removes all non-real pairs
+(``eraseNonReal``) and replaces the collider, whose first sort makes the potential
+pairs of the moving grains again. Contacts with a moving grain keep their history.
+Measured on the demo's 2.5 s state: 5,861 static-static contacts of 19,358 cost
+the contact loop 9.3 -> 3.9 ms per step once dropped (docs/performance.md).
 """
 import math
 
@@ -47,10 +60,19 @@ class Freezer:
         self.log = log
         self.woken = 0
         self.paused = False       # set while the spin-up holds every grain
-        # frozen = grains (spheres) that carry the static mask bit
+        self.sleep_move = float(s.get("sleep_move_d50", 0.0)) * self.d50
+        self.slept = self.woke_from_sleep = 0
+        # frozen = grains (spheres) with the static bit and not the sleep bit;
+        # asleep = with both (a checkpoint keeps the masks)
         grains = [b for b in O.bodies
                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
-        self.frozen = [b.id for b in grains if b.groupMask & sand_bed.STATIC_MASK]
+        self.frozen = [b.id for b in grains if b.groupMask & sand_bed.STATIC_MASK
+                       and not b.groupMask & sand_bed.SLEEP_MASK]
+        self.asleep = {b.id for b in grains if b.groupMask & sand_bed.SLEEP_MASK}
+        self.fixtures = [b.id for b in O.bodies        # walls and pile facets
+                         if b is not None and b.shape.__class__.__name__ != "Sphere"]
+        self.last_pos = {}        # moving grain id -> position at the last check
+        self.quiet = set()        # moving grains quiet at the last check
         # columns that hold grains at all (not the pile's inside): only these
         # can tell that the surface came down
         self.bed_columns = {self._column(b.state.pos[0], b.state.pos[1]) for b in grains}
@@ -58,13 +80,70 @@ class Freezer:
     def _column(self, x, y):
         return int(math.floor((x - self.x0) / self.h)), int(math.floor(y / self.h))
 
-    def wake(self):
-        """Wake the frozen grains the surface has come down to; returns how many."""
+    def check(self):
+        """The periodic check: sleeping (if on), then waking by depth."""
+        if self.paused:
+            return 0
+        changed = self.sleep_and_wake() if self.sleep_move > 0 else False
+        return self.wake(refresh=changed)
+
+    def sleep_and_wake(self):
+        """Put quiet grains to sleep and wake sleepers next to motion; True if any changed."""
+        frozen = set(self.frozen)
+        active, moves = set(), {}
+        for b in O.bodies:
+            if (b is None or b.id in frozen or b.id in self.asleep
+                    or b.shape.__class__.__name__ != "Sphere"):
+                continue
+            p = b.state.pos
+            q = self.last_pos.get(b.id)
+            moved = math.inf if q is None else (p - q).norm()
+            moves[b.id] = moved
+            self.last_pos[b.id] = p
+            if moved > self.sleep_move:
+                active.add(self._column(p[0], p[1]))
+        near = {(cx + a, cy + c) for cx, cy in active for a in (-1, 0, 1) for c in (-1, 0, 1)}
+        woke = [i for i in self.asleep
+                if self._column(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) in near]
+        for i in woke:
+            b = O.bodies[i]
+            b.dynamic = True
+            b.groupMask = 1
+            self.asleep.discard(i)
+            self.last_pos[i] = b.state.pos
+        quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
+        sleep = [i for i in quiet_now & self.quiet
+                 if self._column(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) not in near]
+        for i in sleep:
+            self._put_to_sleep(i)
+        self._drop_static_pairs(sleep)
+        self.quiet = quiet_now - set(sleep)
+        self.slept += len(sleep)
+        self.woke_from_sleep += len(woke)
+        if sleep or woke:
+            self.log(f"sleeping: {len(sleep)} grains fell asleep, {len(woke)} woke at "
+                     f"t = {O.time:.5g} s ({len(self.asleep)} asleep, {len(self.frozen)} frozen)")
+        return bool(sleep or woke)
+
+    def _put_to_sleep(self, i):
+        b = O.bodies[i]
+        b.dynamic = False
+        b.state.vel = (0, 0, 0)
+        b.state.angVel = (0, 0, 0)
+        b.groupMask = 1 | sand_bed.STATIC_MASK | sand_bed.SLEEP_MASK
+        self.asleep.add(i)
+        self.last_pos.pop(i, None)
+
+    def wake(self, refresh=False):
+        """Wake the frozen grains the surface has come down to; returns how many.
+        refresh: a new collider is needed anyway (grains slept or woke)."""
         if self.paused or not self.frozen:
+            if refresh:
+                self._fresh_collider()
             return 0
         top = {}
         frozen = set(self.frozen)
-        for b in O.bodies:
+        for b in O.bodies:   # moving grains and sleepers make the surface
             if b is None or b.id in frozen or b.shape.__class__.__name__ != "Sphere":
                 continue
             p, r = b.state.pos, b.shape.radius
@@ -90,16 +169,31 @@ class Freezer:
         if woke:
             self.frozen = keep
             self.woken += len(woke)
-            self._fresh_collider()
             self.log(f"freezing: {len(woke)} deep grains woke at t = {O.time:.5g} s "
                      f"({len(keep)} still frozen)")
+        if woke or refresh:
+            self._fresh_collider()
         return len(woke)
+
+    def _drop_static_pairs(self, ids):
+        """Reset every contact of these (now static) grains with another static body,
+        then remove all non-real pairs; the fresh collider remakes the legitimate ones."""
+        if not ids:
+            return
+        # withBody(grain) misses pairs listed under a wall or facet (lower ids):
+        # those few bodies are walked too
+        for i in list(ids) + self.fixtures:
+            for I in O.interactions.withBody(i):
+                j = I.id2 if I.id1 == i else I.id1
+                if not O.bodies[j].dynamic:
+                    O.interactions.erase(I.id1, I.id2)
+        O.interactions.eraseNonReal()
 
     def _fresh_collider(self):
         """Replace the collider by a new one with the same settings: a new collider
-        sorts from scratch and so creates the pairs of the woken grains with their
-        frozen neighbours, which the old one rejected once (by mask) and, their
-        bounds overlapping all along, would never look at again."""
+        sorts from scratch and so creates the pairs of woken grains with their static
+        neighbours, which the old one rejected once (by mask) and, their bounds
+        overlapping all along, would never look at again."""
         old = self.collider
         new = InsertionSortCollider(list(old.boundDispatcher.functors), label=old.label,
                                     verletDist=old.verletDist)
@@ -108,4 +202,5 @@ class Freezer:
         self.collider = new
 
     def counts(self):
-        return {"frozen": len(self.frozen), "woken": self.woken}
+        return {"frozen": len(self.frozen), "woken": self.woken, "asleep": len(self.asleep),
+                "fell_asleep": self.slept, "woke_from_sleep": self.woke_from_sleep}

@@ -208,7 +208,7 @@ def start_freezing():
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     state["freezer"].paused = bool(state.get("held"))
     every = N * freezing.WAKE_EVERY_EXCHANGES
-    O.engines = O.engines + [PyRunner(command="state['freezer'].wake()", iterPeriod=every,
+    O.engines = O.engines + [PyRunner(command="state['freezer'].check()", iterPeriod=every,
                                       initRun=False, label="wake")]
     log(f"freezing: {len(state['freezer'].frozen)} grains frozen, checked for waking "
         f"every {freezing.WAKE_EVERY_EXCHANGES} exchanges")
@@ -302,7 +302,7 @@ def main():
             O.engines = O.engines + [PyRunner(command="release()", firstIterRun=at,
                                               iterPeriod=10 ** 9, label="release")]
             log(f"spin-up: {len(held)} grains held fixed for {spin:g} s (to iteration {at})")
-        if CASE["scene"]["frozen_depth_m"] > 0:
+        if CASE["scene"]["frozen_depth_m"] > 0 or CASE["scene"].get("sleep_move_d50", 0) > 0:
             start_freezing()
     state["t_coupling"] = resumed["t_coupling"] if resumed else O.time
     state["iter0"] = resumed["iter0"] if resumed else O.iter

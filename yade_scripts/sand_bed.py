@@ -84,6 +84,7 @@ SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
+SLEEP_MASK = 4           # with STATIC_MASK: a grain put to sleep at rest (yade_scripts/freezing.py)
 MIN_LAYERS = 3
 
 

@@ -125,11 +125,68 @@ if os.environ.get("SAND_BED_WAKE"):
                                                  (i.id2 in wz and i.id1 in fz))),
                    "frozen_frozen": sum(1 for i in O.interactions if i.isReal and
                                         i.id1 in fz and i.id2 in fz)}
+if os.environ.get("SAND_BED_SLEEP"):
+    # a bed at rest falls asleep; one grain kicked up wakes the sleepers around it
+    import freezing
+    O.reset()
+    case["scene"]["frozen_depth_m"] = 0.0
+    case["scene"]["sleep_move_d50"] = 0.01
+    mat = scene.grain_material(case)
+    sand_bed.add_channel_walls(case, mat)
+    sand_bed.add_pile(case, mat)
+    coupled, frozen = sand_bed.add_bed(case, mat, grains)
+    O.engines = engines.dem_engines(case)
+    collider = sand_bed.exclude_frozen_pairs(O.engines[1])
+    O.dt = sand_bed.critical_step(case)
+    fr = freezing.Freezer(case, collider, print)
+    O.run(100, True)
+    before = len(O.interactions)
+    every = max(1, int(round(0.05 / O.dt)))   # the run's check interval, 0.05 s
+    for _ in range(8):
+        fr.check()
+        O.run(every, True)
+    asleep = set(fr.asleep)
+    ids = list(asleep)
+    near = [b for b in ids if abs(O.bodies[b].state.pos[0] - 0.025) < 3e-3
+            and abs(O.bodies[b].state.pos[1] - 0.01) < 3e-3]
+    mid = max(near, key=lambda b: O.bodies[b].state.pos[2])     # a surface grain off the pile
+    out["sleep"] = {"grains": len(coupled), "asleep": len(asleep), "interactions_before": before,
+                    "interactions_asleep": len(O.interactions),
+                    "sleeper_pairs": sum(1 for i in O.interactions
+                                         if i.id1 in asleep and i.id2 in asleep),
+                    "sleepers_moved_max": 0.0}
+    rest = [b for b in coupled if O.bodies[b].dynamic]   # the kick is then the only motion
+    for b in rest:
+        fr._put_to_sleep(b)
+    fr._drop_static_pairs(rest)
+    fr._fresh_collider()
+    out["sleep"]["static_pairs_all_asleep"] = sum(
+        1 for i in O.interactions if not O.bodies[i.id1].dynamic and not O.bodies[i.id2].dynamic)
+    ids = list(fr.asleep)
+    start = {b: O.bodies[b].state.pos for b in ids}
+    b = O.bodies[mid]                     # the kick: wake one surface grain, throw it up
+    b.dynamic, b.groupMask = True, 1
+    fr.asleep.discard(mid)
+    fr.last_pos[mid] = b.state.pos
+    b.state.vel = (0, 0, 0.2)
+    O.run(every // 4, True)
+    fr.check()
+    woke = [i for i in ids if i != mid and i not in fr.asleep]
+    out["sleep"].update({
+        "kicked_xy": list(start[mid])[:2],
+        "woke_xy": [list(start[i])[:2] for i in woke],
+        "sleepers_moved_max": max((O.bodies[i].state.pos - start[i]).norm()
+                                  for i in fr.asleep if i in start),
+        "counts": fr.counts()})
+    O.run(100, True)
+    out["sleep"]["woken_contacts"] = sum(1 for i in O.interactions if i.isReal and
+                                         (i.id1 in set(woke) or i.id2 in set(woke)))
+
 print("RESULT " + json.dumps(out), flush=True)
 '''
 
 
-def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None):
+def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
     from scour.run import _yadeimport_link
@@ -143,6 +200,8 @@ def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None):
         env["SAND_BED_ADD"] = "1"
     if wake:
         env["SAND_BED_WAKE"] = ",".join(str(v) for v in wake)
+    if sleep:
+        env["SAND_BED_SLEEP"] = "1"
     r = subprocess.run([YADE_PYTHON, "-u", str(tmp_path / "driver.py")], env=env,
                        capture_output=True, text=True, timeout=timeout, cwd=tmp_path)
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")]
@@ -312,3 +371,21 @@ def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
     assert not far, far[:5]
     assert out["woken_dynamic"] and out["woken_frozen_contacts"] > 0
     assert out["frozen_frozen"] == 0
+
+
+def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_path):
+    """yade_scripts/freezing.py, scene.sleep_move_d50: a bed at rest falls asleep and
+    its contacts among sleepers are gone (a static copy at the same id); one grain
+    thrown up wakes the sleepers in its 3 x 3 columns, and no farther ones."""
+    out = _yade(tmp_path, CASE, bed["cache"], sleep=True)["sleep"]
+    print({k: v for k, v in out.items() if k != "woke_xy"})
+    assert out["asleep"] > 0.4 * out["grains"]          # 0.4 s after placing: still settling
+    assert out["sleeper_pairs"] == 0 and out["static_pairs_all_asleep"] == 0
+    assert out["interactions_asleep"] < 0.5 * out["interactions_before"]
+    assert out["sleepers_moved_max"] == 0.0
+    reach = 2 * 2.0 * CASE["grains"]["diameter_m"]     # the kicked grain's column +- one
+    kx, ky = out["kicked_xy"]
+    assert len(out["woke_xy"]) > 5
+    far = [xy for xy in out["woke_xy"] if abs(xy[0] - kx) > reach or abs(xy[1] - ky) > reach]
+    assert not far, far[:5]
+    assert out["woken_contacts"] > 0

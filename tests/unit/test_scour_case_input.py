@@ -17,6 +17,7 @@ DEMO = ROOT / "cases" / "scour-demo"
     ("scene.bed_x_range_m=[0.05,0.2]", ["scene.bed_x_range_m", "0.16"]),
     ("run.max_grains=1000", ["run.max_grains", "1000", "grains"]),
     ("scene.frozen_depth_m=0.001", ["scene.frozen_depth_m", "2 d50"]),
+    ("scene.sleep_move_d50=0.5", ["scene.sleep_move_d50", "0.5", "0.1"]),
 ])
 def test_bad_scour_input_is_refused(override, words):
     with pytest.raises(case_mod.CaseError) as e:
@@ -37,3 +38,9 @@ def test_demo_is_clear_water_and_the_numbers_are_the_textbook_ones():
     assert abs(n["shields_critical"] - (0.30 / (1 + 1.2 * d_star)
                                         + 0.055 * (1 - math.exp(-0.02 * d_star)))) < 1e-12
     assert 20000 <= c.n_grains <= 30000
+
+
+def test_sleeping_is_for_sand_beds_only():
+    with pytest.raises(case_mod.CaseError, match=r"scene.sleep_move_d50 = 0.01 .*'single_sphere'"):
+        case_mod.load(ROOT / "cases" / "tencate2002", ["scene.sleep_move_d50=0.01"])
+    assert case_mod.load(DEMO, ["scene.sleep_move_d50=0.01"]).scene.sleep_move_d50 == 0.01
