@@ -237,10 +237,14 @@ class Scene(Section):
     sleep_move_d50: float = si("1", 0.0, lo=0.0, hi=0.1,
                                doc="sand_bed: a grain that moved less than this (in d50) over a "
                                    "check interval (0.05 s), twice running, with nothing moving "
-                                   "more in the 3 x 3 columns around it, sleeps: static, no "
+                                   "more in the 27 cells (2 d50) around it, sleeps: static, no "
                                    "contacts with other static grains, still seen by the fluid; "
                                    "it wakes when a grain next to it moves "
                                    "(yade_scripts/freezing.py; 0: off)")
+    sleep_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                         doc="sand_bed: no grain within this horizontal "
+                                             "distance of the pile axis sleeps (the scour "
+                                             "hole stays resolved)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
     bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "

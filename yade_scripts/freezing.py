@@ -20,11 +20,15 @@ the spin-up holds the bed (``paused``): its contact loop is off then.
 
 Sleeping (scene.sleep_move_d50 > 0): a moving grain that moved less than
 sleep_move_d50 * d50 over a check interval, twice running, with no grain moving more
-than that in its own and the 8 neighbouring columns, is put to sleep: static like a
-frozen grain, and group mask 1 | STATIC_MASK | SLEEP_MASK. It wakes as soon as a
-grain in those 9 columns moves more than the threshold (the activity spreads a
-column per check, 2 d50 per 0.05 s), or by the depth rule. Sleepers count as the
-bed surface for the depth rule.
+than that in its own and the 26 neighbouring cells (cubes of COLUMN_D50 * d50), is
+put to sleep: static like a frozen grain, and group mask 1 | STATIC_MASK |
+SLEEP_MASK. It wakes as soon as a grain in those 27 cells moves more than
+WAKE_FACTOR times the threshold (the activity spreads a cell per check, 2 d50 per
+0.05 s), or by the depth rule. No grain sleeps within
+scene.sleep_exclusion_radius_m of the pile axis. Sleepers count as the bed surface
+for the depth rule. Cells rather than
+columns: with columns every sleeper under a moving surface grain woke with it
+(measured: docs/performance.md).
 
 Dropping the contacts among static grains: the collider never creates a pair of
 two static bodies (the group mask), but a contact that exists stays, and YADE
@@ -47,6 +51,11 @@ COLUMN_D50 = 2.0     # column width of the local surface, in d50
 # A wake check costs a pass over the grains in Python (about 0.05 s at 2.4e4);
 # the surface comes down about a grain in tenths of a second of scour.
 WAKE_EVERY_EXCHANGES = 10
+# Hysteresis: a neighbour's move above the sleep threshold keeps a grain awake, but
+# only a move WAKE_FACTOR times larger wakes a sleeper. Without it the jitter of
+# grains just woken (their contacts with sleepers start without tangential history)
+# woke their neighbours in turn: 1,400 woke and 1,600 fell asleep at every check.
+WAKE_FACTOR = 5.0
 
 
 class Freezer:
@@ -61,6 +70,10 @@ class Freezer:
         self.woken = 0
         self.paused = False       # set while the spin-up holds every grain
         self.sleep_move = float(s.get("sleep_move_d50", 0.0)) * self.d50
+        # no grain sleeps within this horizontal distance of the pile axis: the
+        # scour hole, where the answer is, stays fully resolved
+        self.awake_r2 = float(s.get("sleep_exclusion_radius_m", 0.0)) ** 2
+        self.pile_xy = (float(case["pile"]["x_m"]), 0.5 * sand_bed._width(case))
         self.slept = self.woke_from_sleep = 0
         # frozen = grains (spheres) with the static bit and not the sleep bit;
         # asleep = with both (a checkpoint keeps the masks)
@@ -87,10 +100,17 @@ class Freezer:
         changed = self.sleep_and_wake() if self.sleep_move > 0 else False
         return self.wake(refresh=changed)
 
+    def _cell(self, p):
+        """The 3-D cell (COLUMN_D50 * d50 on a side) of a position, for sleeping."""
+        return (int(math.floor((p[0] - self.x0) / self.h)), int(math.floor(p[1] / self.h)),
+                int(math.floor(p[2] / self.h)))
+
     def sleep_and_wake(self):
-        """Put quiet grains to sleep and wake sleepers next to motion; True if any changed."""
+        """Put quiet grains to sleep and wake sleepers next to motion; True if any changed.
+        "Next to" is the 27 cells around a moving grain's cell: the grains under a
+        moving surface grain stay asleep until the motion comes down to them."""
         frozen = set(self.frozen)
-        active, moves = set(), {}
+        active, busy, moves = set(), set(), {}
         for b in O.bodies:
             if (b is None or b.id in frozen or b.id in self.asleep
                     or b.shape.__class__.__name__ != "Sphere"):
@@ -101,10 +121,13 @@ class Freezer:
             moves[b.id] = moved
             self.last_pos[b.id] = p
             if moved > self.sleep_move:
-                active.add(self._column(p[0], p[1]))
-        near = {(cx + a, cy + c) for cx, cy in active for a in (-1, 0, 1) for c in (-1, 0, 1)}
-        woke = [i for i in self.asleep
-                if self._column(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) in near]
+                busy.add(self._cell(p))
+                if moved > WAKE_FACTOR * self.sleep_move:
+                    active.add(self._cell(p))
+        around = lambda cells: {(cx + a, cy + c, cz + e) for cx, cy, cz in cells
+                                for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
+        near, busy_near = around(active), around(busy)
+        woke = [i for i in self.asleep if self._cell(O.bodies[i].state.pos) in near]
         for i in woke:
             b = O.bodies[i]
             b.dynamic = True
@@ -112,8 +135,11 @@ class Freezer:
             self.asleep.discard(i)
             self.last_pos[i] = b.state.pos
         quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
+        px, py = self.pile_xy
         sleep = [i for i in quiet_now & self.quiet
-                 if self._column(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1]) not in near]
+                 if self._cell(O.bodies[i].state.pos) not in busy_near
+                 and (O.bodies[i].state.pos[0] - px) ** 2 + (O.bodies[i].state.pos[1] - py) ** 2
+                 >= self.awake_r2]
         for i in sleep:
             self._put_to_sleep(i)
         self._drop_static_pairs(sleep)

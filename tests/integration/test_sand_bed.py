@@ -376,7 +376,7 @@ def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
 def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_path):
     """yade_scripts/freezing.py, scene.sleep_move_d50: a bed at rest falls asleep and
     its contacts among sleepers are gone (a static copy at the same id); one grain
-    thrown up wakes the sleepers in its 3 x 3 columns, and no farther ones."""
+    thrown up wakes the sleepers in the 27 cells around it, and no farther ones."""
     out = _yade(tmp_path, CASE, bed["cache"], sleep=True)["sleep"]
     print({k: v for k, v in out.items() if k != "woke_xy"})
     assert out["asleep"] > 0.4 * out["grains"]          # 0.4 s after placing: still settling
