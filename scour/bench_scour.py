@@ -11,6 +11,8 @@ same simulated time (2.5 s by default), one at a time; one thing changes per set
     coarse      the pile mesh about 2.5x coarser (3,888 instead of 9,728 cells)
     frozen2d    grains more than 2 d50 below the local surface frozen (scene.frozen_depth_m,
                 yade_scripts/freezing.py; 2 d50 is the smallest depth the case allows)
+    frozen_sleep  frozen2d plus sleeping resting grains (scene.sleep_move_d50 = 0.01), none
+                within 30 mm (1.5 D) of the pile axis
 freezing_pairs() sets each bed's frozen run against its unfrozen one (speed-up, change
 of the maximum scour and of the hole volume), spread() the unfrozen beds' spread.
 
@@ -65,6 +67,9 @@ SETTINGS = [      # (label, overrides, what it is); the reference first
      "fluid step halved, DEM step kept"),
     ("coarse", COARSE_MESH, "pile mesh ~2.5x coarser"),
     ("frozen2d", ["scene.frozen_depth_m=3.6e-3"], "freezing below 2 d50"),
+    ("frozen_sleep", ["scene.frozen_depth_m=3.6e-3", "scene.sleep_move_d50=0.01",
+                      "scene.sleep_exclusion_radius_m=0.03"],
+     "freezing below 2 d50 and sleeping resting grains (not within 1.5 D of the pile)"),
 ]
 CSV_COLUMNS = ["setting", "cells", "dt_fluid_s", "dt_dem_s", "frozen_depth_m", "seed",
                "wall_s", "cpu_s", "max_scour_m", "max_scour_rel_error", "hole_volume_rel_error",
@@ -153,6 +158,7 @@ def add_errors(rows: list) -> None:
 
 
 FROZEN = "frozen2d"       # the frozen setting; "<bed>_frozen2d" is the same on another bed
+SKIPS = (FROZEN, "frozen_sleep")   # settings paired with their bed's run without skipping
 
 
 def _change(a: dict, b: dict, key: str):
@@ -161,20 +167,21 @@ def _change(a: dict, b: dict, key: str):
 
 
 def freezing_pairs(rows: list) -> list:
-    """Per bed with an unfrozen and a 2 d50-frozen run ("base" and "frozen2d", or
-    "<bed>" and "<bed>_frozen2d"): the speed-up and the change of the maximum scour
+    """Per bed and skip setting (SKIPS: "frozen2d" or "frozen_sleep" against "base", or
+    "<bed>_<skip>" against "<bed>"): the speed-up and the change of the maximum scour
     (below the initial level and below the far field's) and of the hole volume."""
     by = {r["setting"]: r for r in rows if not r.get("failed")}
     out = []
     for on in by:
-        if not on.endswith(FROZEN):
+        skip = next((k for k in SKIPS if on == k or on.endswith("_" + k)), None)
+        if skip is None:
             continue
-        off = "base" if on == FROZEN else on[:-len("_" + FROZEN)]
+        off = "base" if on == skip else on[:-len("_" + skip)]
         if off not in by:
             continue
         a, b = by[off], by[on]
-        out.append({"seed": a.get("seed"), "wall_off_s": a["wall_s"], "wall_on_s": b["wall_s"],
-                    "speed_up": a["wall_s"] / b["wall_s"],
+        out.append({"seed": a.get("seed"), "skip": skip, "wall_off_s": a["wall_s"],
+                    "wall_on_s": b["wall_s"], "speed_up": a["wall_s"] / b["wall_s"],
                     "max_scour_off_m": a["max_scour_m"], "max_scour_on_m": b["max_scour_m"],
                     "max_scour_change": _change(a, b, "max_scour_m"),
                     "hole_volume_change": _change(a, b, "hole_volume_m3"),
@@ -183,7 +190,7 @@ def freezing_pairs(rows: list) -> list:
 
 
 def _unfrozen_bed(label: str) -> bool:
-    return label == "base" or (label.startswith("seed") and FROZEN not in label)
+    return label == "base" or (label.startswith("seed") and not any(k in label for k in SKIPS))
 
 
 def spread(rows: list, key: str = "max_scour_m") -> dict | None:
@@ -249,9 +256,9 @@ def write_tables(rows: list, out: Path, end_s: float, case: str) -> None:
             lines.append(f"- {r['setting']} failed: {r['failed']}")
     pairs = freezing_pairs(rows)
     if pairs:
-        pc = ["seed", "wall_off_s", "wall_on_s", "speed_up", "max_scour_off_m",
+        pc = ["seed", "skip", "wall_off_s", "wall_on_s", "speed_up", "max_scour_off_m",
               "max_scour_on_m", "max_scour_change", "below_far_field_change", "hole_volume_change"]
-        lines += ["", "Freezing below 2 d50, bed by bed:", ""]
+        lines += ["", "Freezing (and sleeping), bed by bed:", ""]
         lines += tables.markdown(pc, [{k: _pair_cell(k, p.get(k)) for k in pc} for p in pairs],
                                  cell=str)
     for key in ("max_scour_m", "max_scour_below_far_field_m", "hole_volume_m3"):

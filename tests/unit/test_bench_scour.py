@@ -86,10 +86,13 @@ def test_freezing_pairs_and_spread():
              "max_scour_below_far_field_m": 5.5e-3},
             {"setting": "seed2", "seed": 2, "wall_s": 420.0, "max_scour_m": 5e-3},
             {"setting": "seed2_frozen2d", "failed": "exit 1"},
-            {"setting": "seed3", "seed": 3, "wall_s": 410.0, "max_scour_m": 6e-3}]
+            {"setting": "seed3", "seed": 3, "wall_s": 410.0, "max_scour_m": 6e-3},
+            {"setting": "seed3_frozen_sleep", "wall_s": 205.0, "max_scour_m": 6.3e-3}]
     pairs = b.freezing_pairs(rows)
-    assert len(pairs) == 1                      # seed 2's frozen run failed, seed 3 has none
-    p = pairs[0]
+    assert len(pairs) == 2                      # seed 2's frozen run failed
+    p, q = pairs
+    assert q["skip"] == "frozen_sleep" and q["seed"] == 3 and q["speed_up"] == pytest.approx(2.0)
+    assert q["max_scour_change"] == pytest.approx(0.05)
     assert p["speed_up"] == pytest.approx(2.0)
     assert p["max_scour_change"] == pytest.approx(-0.05)
     assert p["below_far_field_change"] == pytest.approx(0.1)
