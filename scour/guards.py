@@ -97,6 +97,15 @@ def smallest_cell_volume_m3(case) -> tuple:
             "first ring cell at the pile, bed layer")
 
 
+def kernel_volume_m3(case, cell_volume_m3: float) -> tuple:
+    """(sigma m, (2 pi)^1.5 sigma^3 m^3) of the Gaussian kernel in a cell of this
+    volume: the larger of the cell rule and the diameter rule."""
+    c = case.coupling
+    sigma = max(c.kernel_sigma_over_cell * cell_volume_m3 ** (1 / 3),
+                c.kernel_sigma_over_diameter * case.grains.diameter_m)
+    return sigma, (2 * math.pi) ** 1.5 * sigma ** 3
+
+
 def _cell_grain(case) -> list:
     c, g = case.coupling, case.grains
     d_max = g.diameter_m * (1 + g.diameter_spread)
@@ -118,8 +127,7 @@ def _cell_grain(case) -> list:
                             f"'centroid' is below 10 (cells under ~1.7 d): eps jumps by "
                             f"{1 / r:.2g} as one grain crosses a face; 'kernel' is smoother")]
         return []
-    sigma = max(c.kernel_sigma_over_cell * Vc ** (1 / 3), c.kernel_sigma_over_diameter * g.diameter_m)
-    Vk = (2 * math.pi) ** 1.5 * sigma ** 3      # the Gaussian's peak is 1/Vk
+    sigma, Vk = kernel_volume_m3(case, Vc)      # the Gaussian's peak is 1/Vk
     r = Vk / Vp
     if r < 1.0:
         return [Finding("cell_grain", "refuse",

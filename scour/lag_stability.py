@@ -45,12 +45,10 @@ def scene_fluid_fraction(case) -> tuple:
     elif s.kind == "sand_bed":
         eps, what = BED_EPS, "deposited sand bed"
     else:
-        from .guards import smallest_cell_volume_m3
+        from .guards import kernel_volume_m3, smallest_cell_volume_m3
         Vc, _ = smallest_cell_volume_m3(case)
         if c.void_fraction == "kernel":
-            sigma = max(c.kernel_sigma_over_cell * Vc ** (1 / 3),
-                        c.kernel_sigma_over_diameter * d)
-            V, what = (2 * math.pi) ** 1.5 * sigma ** 3, "lone grain in its kernel"
+            V, what = kernel_volume_m3(case, Vc)[1], "lone grain in its kernel"
         else:
             V, what = Vc, "lone grain in its cell"
         eps = 1.0 - Vp / V
