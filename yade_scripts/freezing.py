@@ -102,8 +102,17 @@ class Freezer:
 
     def _cell(self, p):
         """The 3-D cell (COLUMN_D50 * d50 on a side) of a position, for sleeping."""
-        return (int(math.floor((p[0] - self.x0) / self.h)), int(math.floor(p[1] / self.h)),
-                int(math.floor(p[2] / self.h)))
+        return (*self._column(p[0], p[1]), int(math.floor(p[2] / self.h)))
+
+    def _may_sleep(self, p):
+        """Outside scene.sleep_exclusion_radius_m of the pile axis."""
+        return (p[0] - self.pile_xy[0]) ** 2 + (p[1] - self.pile_xy[1]) ** 2 >= self.awake_r2
+
+    @staticmethod
+    def _make_dynamic(b):
+        """A frozen or sleeping grain moves again: no static bit in its mask."""
+        b.dynamic = True
+        b.groupMask = 1
 
     def sleep_and_wake(self):
         """Put quiet grains to sleep and wake sleepers next to motion; True if any changed.
@@ -130,16 +139,13 @@ class Freezer:
         woke = [i for i in self.asleep if self._cell(O.bodies[i].state.pos) in near]
         for i in woke:
             b = O.bodies[i]
-            b.dynamic = True
-            b.groupMask = 1
+            self._make_dynamic(b)
             self.asleep.discard(i)
             self.last_pos[i] = b.state.pos
         quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
-        px, py = self.pile_xy
         sleep = [i for i in quiet_now & self.quiet
                  if self._cell(O.bodies[i].state.pos) not in busy_near
-                 and (O.bodies[i].state.pos[0] - px) ** 2 + (O.bodies[i].state.pos[1] - py) ** 2
-                 >= self.awake_r2]
+                 and self._may_sleep(O.bodies[i].state.pos)]
         for i in sleep:
             self._put_to_sleep(i)
         self._drop_static_pairs(sleep)
@@ -187,8 +193,7 @@ class Freezer:
                       ((cx + a, cy + c) for a in (-1, 0, 1) for c in (-1, 0, 1))
                       if k in self.bed_columns)
             if p[2] + r > low - self.depth:
-                b.dynamic = True
-                b.groupMask = 1
+                self._make_dynamic(b)
                 woke.append(i)
             else:
                 keep.append(i)
