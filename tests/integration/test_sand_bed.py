@@ -61,15 +61,21 @@ out["info"] = {k: v for k, v in info.items() if k != "stats"}
 out["call_s"] = time.time() - t0
 out["caller_scene"] = [len(O.bodies), len(O.materials), O.dt]
 
-if os.environ.get("SAND_BED_ADD"):
+
+def run_scene(case):
+    """The coupled run's scene without the fluid: walls, pile, bed, DEM engines, step."""
     O.reset()
     mat = scene.grain_material(case)
     walls = sand_bed.add_channel_walls(case, mat)
     pile = sand_bed.add_pile(case, mat)
     coupled, frozen = sand_bed.add_bed(case, mat, grains)
     O.engines = engines.dem_engines(case)
-    sand_bed.exclude_frozen_pairs(O.engines[1])
+    collider = sand_bed.exclude_frozen_pairs(O.engines[1])
     O.dt = sand_bed.critical_step(case)
+    return walls, pile, coupled, frozen, collider
+
+if os.environ.get("SAND_BED_ADD"):
+    walls, pile, coupled, frozen, _ = run_scene(case)
     start = {b: tuple(O.bodies[b].state.pos) for b in frozen}
     top = lambda b: O.bodies[b].state.pos[2] + O.bodies[b].shape.radius
     tops = {"frozen_tops_max": max((top(b) for b in frozen), default=None),
@@ -95,14 +101,7 @@ if os.environ.get("SAND_BED_ADD"):
 if os.environ.get("SAND_BED_WAKE"):
     # dig a hole down to the frozen layer away from the pile, then let the freezer look
     import freezing
-    O.reset()
-    mat = scene.grain_material(case)
-    sand_bed.add_channel_walls(case, mat)
-    sand_bed.add_pile(case, mat)
-    coupled, frozen = sand_bed.add_bed(case, mat, grains)
-    O.engines = engines.dem_engines(case)
-    collider = sand_bed.exclude_frozen_pairs(O.engines[1])
-    O.dt = sand_bed.critical_step(case)
+    _, _, coupled, frozen, collider = run_scene(case)
     fr = freezing.Freezer(case, collider, print)
     O.run(1, True)
     first = fr.wake()                      # the rough surface's own adjustment
@@ -128,16 +127,9 @@ if os.environ.get("SAND_BED_WAKE"):
 if os.environ.get("SAND_BED_SLEEP"):
     # a bed at rest falls asleep; one grain kicked up wakes the sleepers around it
     import freezing
-    O.reset()
     case["scene"]["frozen_depth_m"] = 0.0
     case["scene"]["sleep_move_d50"] = 0.01
-    mat = scene.grain_material(case)
-    sand_bed.add_channel_walls(case, mat)
-    sand_bed.add_pile(case, mat)
-    coupled, frozen = sand_bed.add_bed(case, mat, grains)
-    O.engines = engines.dem_engines(case)
-    collider = sand_bed.exclude_frozen_pairs(O.engines[1])
-    O.dt = sand_bed.critical_step(case)
+    _, _, coupled, frozen, collider = run_scene(case)
     fr = freezing.Freezer(case, collider, print)
     O.run(100, True)
     before = len(O.interactions)
