@@ -18,6 +18,7 @@ DEMO = ROOT / "cases" / "scour-demo"
     ("run.max_grains=1000", ["run.max_grains", "1000", "grains"]),
     ("scene.frozen_depth_m=0.001", ["scene.frozen_depth_m", "2 d50"]),
     ("scene.sleep_move_d50=0.5", ["scene.sleep_move_d50", "0.5", "0.1"]),
+    ("scene.sleep_exclusion_radius_m=-1", ["scene.sleep_exclusion_radius_m", "-1", "[0.0, 100.0]"]),
 ])
 def test_bad_scour_input_is_refused(override, words):
     with pytest.raises(case_mod.CaseError) as e:
