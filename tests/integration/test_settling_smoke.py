@@ -28,3 +28,24 @@ def test_viscosity_slip_is_refused():
     over = validate_settling.overrides("E1")
     with pytest.raises(case_mod.CaseError, match="derived settling Re"):
         case_mod.load(validate_settling.CASE_DIR, over + ["fluid.mu_Pa_s=373"])
+
+
+def test_lid_holds_back_the_start(run_case, tmp_path):
+    # E1 released 1.67 d below the closed lid: Brenner's normal-wall factor acts
+    # on a grain leaving a wall as well (Stokes flow is reversible). Quasi-steady,
+    # the speed ratio with/without it is f_SN / (f_SN + L(h) - L(5 d)) ~ 0.84 at
+    # the start (f_SN ~ 1.15, L(3.4 a) = 1.34, L(10 a) = 1.12); the lid
+    # recedes as the sphere falls, so the ratio at 0.25 s lies above that.
+    over = validate_settling.overrides("E1")
+    over = [o for o in over if not o.startswith(("run.end_time_s", "run.write_interval_s"))]
+    short = ["run.end_time_s=0.25", "run.write_interval_s=0.25"]
+    w = {}
+    for rng in (0.0, 5.0):
+        d = run_case("tencate2002", *over, *short, f"coupling.wall_lubrication_range={rng}",
+                     out=tmp_path / f"range{rng}")
+        tr = readers.read_trajectory(d)
+        w[rng] = np.interp(0.25, tr["t_s"], tr["vz_m_s"])
+    ratio = w[5.0] / w[0.0]
+    print(f"w(0.25 s): {w[0.0]:.5f} m/s without, {w[5.0]:.5f} m/s with Brenner (ratio {ratio:.3f})")
+    assert w[0.0] < 0 and w[5.0] < 0
+    assert 0.84 < ratio < 0.97

@@ -86,3 +86,14 @@ def test_resolved_case_roundtrip(tmp_path):
     c2 = case_mod.load(tmp_path / "case.json")
     assert c2 == c
     assert abs(c.coupling.dt_dem_s * c.coupling.dem_steps_per_exchange / c.coupling.dt_fluid_s - 1) < 2e-9
+
+
+def test_history_options_need_the_history_correction():
+    bed = ROOT / "cases" / "resting_bed"
+    for opt in ("coupling.history_advection=sampled", "coupling.history_force=Basset"):
+        with pytest.raises(case_mod.CaseError) as e:
+            load(opt, name=bed)
+        assert "undisturbed_correction = 'history'" in str(e.value), str(e.value)
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.wall_lubrication_model=Stokes")
+    assert "coupling.wall_lubrication_model" in str(e.value) and "Brenner" in str(e.value)

@@ -18,3 +18,14 @@ def test_coupling_properties_from_case(tmp_path):
     assert float(ctrl["deltaT"]) == c.coupling.dt_fluid_s
     dec = ParsedParameterFile(str(tmp_path / "system" / "decomposeParDict"))
     assert int(dec["numberOfSubdomains"]) == c.run.fluid_ranks
+
+
+def test_wall_and_history_options_reach_the_solver(tmp_path):
+    c = case_mod.load(ROOT / "cases" / "tencate2002",
+                      ["coupling.history_advection=sampled", "coupling.history_force=Basset"])
+    render_foam.write_case(c, tmp_path)
+    cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
+    assert cp["wallLubricationModel"] == "Brenner"
+    assert float(cp["wallLubricationRange"]) == 5.0
+    assert cp["historyAdvection"] == "sampled"
+    assert cp["historyForce"] == "Basset"

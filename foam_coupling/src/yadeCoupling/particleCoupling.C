@@ -61,6 +61,15 @@ static label selectByName
 }
 
 
+//- Brenner's (1961) drag factor of a sphere of radius a moving normal to a
+//  plane wall at gap h, Stokes flow: the fit of Bevan & Prieve (2000), within
+//  about 1 % of the exact series; -> a/h (lubrication) as h -> 0, -> 1 far away
+static scalar brennerFactor(const scalar h, const scalar a)
+{
+    return (6*h*h + 9*a*h + 2*a*a)/(6*h*h + 2*a*h);
+}
+
+
 static scalar boundedEntry
 (
     const dictionary& dict,
@@ -135,7 +144,10 @@ particleCoupling::particleCoupling
     displacementFlow_(true),
     candRebuilt_(0),
     historyForce_(false),
+    bassetKernel_(false),
+    advectHistory_(false),
     wallRange_(0),
+    wallBrenner_(false),
     nLost_(0),
     nExchanges_(0),
     dtWarned_(false),
@@ -210,12 +222,21 @@ void particleCoupling::readSettings()
         selectByName(d, "undisturbedCorrection", {"none", "steady", "history"})
     ];
     historyLength_ = label(boundedEntry(d, "historyLength", 1, 1e7, false, false));
-    historyForce_ =
-        selectByName(d, "historyForce", {"none", "MeiAdrian"}) == 1;
+    const label hf = selectByName(d, "historyForce", {"none", "MeiAdrian", "Basset"});
+    historyForce_ = hf > 0;
+    bassetKernel_ = hf == 2;
+    advectHistory_ =
+        selectByName(d, "historyAdvection", {"none", "sampled"}) == 1;
+    if (advectHistory_ && correction_ != correction::history)
+    {
+        FatalIOErrorInFunction(d)
+            << "historyAdvection sampled needs undisturbedCorrection history"
+            << exit(FatalIOError);
+    }
     if (historyForce_ && correction_ != correction::history)
     {
         FatalIOErrorInFunction(d)
-            << "historyForce MeiAdrian needs undisturbedCorrection history"
+            << "historyForce needs undisturbedCorrection history"
             << exit(FatalIOError);
     }
     rotationalDrag_ = d.get<bool>("rotationalDrag");
@@ -234,6 +255,8 @@ void particleCoupling::readSettings()
             << "undisturbedCorrection needs velocitySampling kernel" << exit(FatalIOError);
     }
     wallRange_ = boundedEntry(d, "wallLubricationRange", 0, 10, false, false);
+    wallBrenner_ =
+        selectByName(d, "wallLubricationModel", {"asymptote", "Brenner"}) == 1;
     drag_ = dragModel::New(d.get<word>("drag"), d);
     if (wallRange_ > 0)
     {
@@ -556,6 +579,19 @@ void particleCoupling::computeForces()
         sumOverRanks(gpS);
         sumOverRanks(aS);
         sumOverRanks(wS);
+        if (advectHistory_)
+        {
+            // The fluid carried each past impulse over the last step (every
+            // rank holds the histories and the summed samples)
+            const scalar dtF = mesh_.time().deltaTValue();
+            forAll(histX_, i)
+            {
+                for (point& x : histX_[i])
+                {
+                    x += dtF*uS[i];
+                }
+            }
+        }
     }
     else if (sampling_ == sampling::cell)
     {
@@ -665,13 +701,21 @@ void particleCoupling::computeForces()
         vector Fwall(Zero);
         if (wallRange_ > 0 && wallGap[i] < wallRange_*d)
         {
-            // Lubrication on the approach, gap floored at 1e-3 a (roughness)
+            // Lubrication, gap floored at 1e-3 a (roughness): on the approach
+            // only for the asymptote; Brenner's factor holds both ways (Stokes
+            // flow is reversible: a grain leaving a wall is held back as well)
             const scalar a = 0.5*d;
             const scalar h = max(wallGap[i], 1e-3*a);
             const scalar vn = v & wallNormal[i];
-            if (vn < 0)
+            if (vn < 0 || wallBrenner_)
             {
-                Fwall = -6*pi*rho*nu*a*a*vn*(1/h - 1/(wallRange_*d))*wallNormal[i];
+                // Excess drag factor over Stokes', taken relative to its value
+                // at the range so that it starts from zero there: beyond the
+                // range the resolved flow carries the wall
+                const scalar excess = wallBrenner_
+                  ? brennerFactor(h, a) - brennerFactor(wallRange_*d, a)
+                  : a/h - a/(wallRange_*d);
+                Fwall = -6*pi*rho*nu*a*vn*excess*wallNormal[i];
             }
         }
         // (history and wall forces are in the total, not in the drag column;
@@ -934,7 +978,7 @@ vector particleCoupling::historyForce(const label i, const vector& slip) const
         newer = older;
         const scalar ta = m*dt, tb = (m + 1)*dt, tm = (m + 0.5)*dt;
         const scalar KB = basset/sqrt(tm);
-        const scalar KMA = 1/sqr
+        const scalar KMA = bassetKernel_ ? KB : 1/sqr
         (
             pow(4*pi*nu*tm/sqr(d), 0.25)
           + sqrt(pi*pow3(w)*sqr(tm)/(d*nu*pow3(fH)))

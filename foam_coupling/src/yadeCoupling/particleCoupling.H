@@ -29,7 +29,11 @@ Description
     the grain's past forces, each at the offset between where it acted and
     where the grain is now (a falling grain leaves its wake behind); at zero
     offset its steady limit F/(6 pi mu sigma sqrt(pi)) is Maxey & Patel's
-    (2001), and that is what "steady" removes.
+    (2001), and that is what "steady" removes. With historyAdvection
+    "sampled" each past impulse also drifts with the fluid velocity sampled at
+    the grain (the disturbance's own motion and any background flow), so the
+    offset grows with the slip, not with the grain's velocity: Galilean
+    invariant, and the resolved flow's self-advection is kept.
 
     History (Basset) force, with the finite-Re kernel of Mei & Adrian (1992):
       F_B = 3 pi mu d int K(t - tau) d(u - v)/dtau dtau,
@@ -38,9 +42,12 @@ Description
     correction. Its reaction is spread into the fluid with the drag.
 
     Wall lubrication (optional, wallLubricationRange = r > 0): a grain closing
-    on a wall at a gap h < r d gets F = -6 pi mu a^2 v_n (1/h - 1/(r d)) n, the
-    lubrication asymptote of Brenner's (1961) normal-approach drag, which
-    cells larger than the gap cannot resolve; its reaction is the wall's.
+    on a wall at a gap h < r d gets F = -6 pi mu a v_n (L(h) - L(r d)) n, the
+    part of Brenner's (1961) normal-approach drag factor L that cells larger
+    than the gap cannot resolve, zero at the range (beyond it the mesh carries
+    the wall). wallLubricationModel "asymptote": L = a/h, the lubrication
+    limit; "Brenner": the full factor (Bevan & Prieve's 2000 fit), which also
+    holds at gaps of a diameter. Its reaction is the wall's.
 
     Model A of the volume-averaged equations: the fluid carries eps grad(p),
     so the pressure part of the interaction is not a source term. Forces are
@@ -144,8 +151,13 @@ private:
         List<DynamicList<vector>> histX_;   //!< where each past force acted
         List<DynamicList<vector>> histW_;   //!< undisturbed slip u - v, m/s
         vectorList slip_;                   //!< this exchange's slip (all ranks)
-        bool historyForce_;                 //!< Mei & Adrian (1992) history force
+        bool historyForce_;                 //!< history (Basset) force on
+        bool bassetKernel_;                 //!< Basset's Re -> 0 kernel, not Mei-Adrian's
+        //- Past forces' momentum carried by the fluid sampled at the grain
+        //  (historyAdvection sampled) instead of left where it was given
+        bool advectHistory_;
         scalar wallRange_;                  //!< lubrication range over d (0: off)
+        bool wallBrenner_;                  //!< Brenner's full factor, not a/h
         autoPtr<indexedOctree<treeDataFace>> wallTree_;
         boolList histTruncated_;
         vectorList prevPos_, prevVel_;
