@@ -241,6 +241,10 @@ class Scene(Section):
                                    "contacts with other static grains, still seen by the fluid; "
                                    "it wakes when a grain next to it moves "
                                    "(yade_scripts/freezing.py; 0: off)")
+    sleep_wake_force: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                 doc="sand_bed: a sleeper also wakes when the fluid's force on "
+                                     "it has changed by more than this times its submerged "
+                                     "weight since it fell asleep (0: off)")
     sleep_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
                                          doc="sand_bed: no grain within this horizontal "
                                              "distance of the pile axis sleeps (the scour "
@@ -545,6 +549,10 @@ class Case:
             raise CaseError(f"scene.sleep_move_d50 = {self.scene.sleep_move_d50:g} puts resting "
                             f"grains of a sand bed to sleep, but scene.kind = "
                             f"'{self.scene.kind}': allowed 0 here")
+        if self.scene.sleep_wake_force > 0 and self.scene.sleep_move_d50 <= 0:
+            raise CaseError(f"scene.sleep_wake_force = {self.scene.sleep_wake_force:g} wakes "
+                            f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "
+                            f"set scene.sleep_move_d50 in (0, 0.1] or sleep_wake_force = 0")
         from . import guards   # stability limits: one place, with numbers
         guards.enforce(self, ("dem_step", "relaxation_time"))
         self._check_channel()

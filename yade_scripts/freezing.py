@@ -30,6 +30,14 @@ for the depth rule. Cells rather than
 columns: with columns every sleeper under a moving surface grain woke with it
 (measured: docs/performance.md).
 
+Waking by the flow (scene.sleep_wake_force > 0): a sleeper stays coupled, so the
+fluid's force on it is known. ``before_fluid`` (a PyRunner just ahead of
+FoamCoupling on check iterations) keeps each sleeper's force so far (contacts
+only); the check at the end of the step subtracts it, which leaves the
+hydrodynamic force alone. A sleeper wakes when that force has changed by more than
+sleep_wake_force times its submerged weight since its first check asleep: the
+scour hole or the horseshoe vortex reaching it, with no moving grain next to it.
+
 Dropping the contacts among static grains: the collider never creates a pair of
 two static bodies (the group mask), but a contact that exists stays, and YADE
 2023.02a's ``O.interactions.erase`` only resets it; the next step makes it real
@@ -74,7 +82,15 @@ class Freezer:
         # scour hole, where the answer is, stays fully resolved
         self.awake_r2 = float(s.get("sleep_exclusion_radius_m", 0.0)) ** 2
         self.pile_xy = (float(case["pile"]["x_m"]), 0.5 * sand_bed._width(case))
-        self.slept = self.woke_from_sleep = 0
+        self.slept = self.woke_from_sleep = self.woke_by_flow = 0
+        # waking by the flow: hydrodynamic force change over submerged weight
+        self.wake_force = float(s.get("sleep_wake_force", 0.0))
+        g = math.sqrt(sum(float(v) ** 2 for v in case["run"]["gravity_m_s2"]))
+        self.buoyant_weight_per_m3 = g * (float(case["grains"]["rho_kg_m3"])
+                                          - float(case["fluid"]["rho_kg_m3"]))
+        self.flow_change = None   # median, 99th percentile, max of the last check
+        self.contact_force = {}   # sleeper id -> its force before FoamCoupling added
+        self.fluid_force0 = {}    # sleeper id -> hydrodynamic force at its first check
         # frozen = grains (spheres) with the static bit and not the sleep bit;
         # asleep = with both (a checkpoint keeps the masks)
         grains = [b for b in O.bodies
@@ -92,6 +108,40 @@ class Freezer:
 
     def _column(self, x, y):
         return int(math.floor((x - self.x0) / self.h)), int(math.floor(y / self.h))
+
+    def before_fluid(self):
+        """On check iterations, just ahead of FoamCoupling: each sleeper's force so
+        far (its contacts), so that check() can tell the fluid's part."""
+        if self.paused or self.wake_force <= 0:
+            return
+        f = O.forces.f
+        self.contact_force = {i: f(i) for i in self.asleep}
+
+    def _woken_by_flow(self):
+        """Sleepers whose hydrodynamic force changed by more than sleep_wake_force
+        times their submerged weight since their first check asleep."""
+        woke, f = [], O.forces.f
+        ratios = []
+        for i, fc in self.contact_force.items():
+            if i not in self.asleep:
+                continue
+            fh = f(i) - fc
+            f0 = self.fluid_force0.get(i)
+            if f0 is None:
+                self.fluid_force0[i] = fh
+                continue
+            r = O.bodies[i].shape.radius
+            weight = self.buoyant_weight_per_m3 * 4.0 / 3.0 * math.pi * r ** 3
+            ratio = (fh - f0).norm() / weight
+            ratios.append(ratio)
+            if ratio > self.wake_force:
+                woke.append(i)
+        self.contact_force = {}
+        if ratios:
+            ratios.sort()
+            self.flow_change = (ratios[len(ratios) // 2], ratios[int(0.99 * (len(ratios) - 1))],
+                                ratios[-1])
+        return woke
 
     def check(self):
         """The periodic check: sleeping (if on), then waking by depth."""
@@ -137,10 +187,14 @@ class Freezer:
                                 for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
         near, busy_near = around(active), around(busy)
         woke = [i for i in self.asleep if self._cell(O.bodies[i].state.pos) in near]
+        by_flow = [i for i in self._woken_by_flow() if i not in set(woke)] \
+            if self.wake_force > 0 else []
+        woke += by_flow
         for i in woke:
             b = O.bodies[i]
             self._make_dynamic(b)
             self.asleep.discard(i)
+            self.fluid_force0.pop(i, None)
             self.last_pos[i] = b.state.pos
         quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
         sleep = [i for i in quiet_now & self.quiet
@@ -152,8 +206,13 @@ class Freezer:
         self.quiet = quiet_now - set(sleep)
         self.slept += len(sleep)
         self.woke_from_sleep += len(woke)
+        self.woke_by_flow += len(by_flow)
         if sleep or woke:
-            self.log(f"sleeping: {len(sleep)} grains fell asleep, {len(woke)} woke at "
+            flow = ""
+            if self.wake_force > 0 and self.flow_change:
+                flow = (f" ({len(by_flow)} by the flow; force change over submerged weight: "
+                        "median %.3g, 99th percentile %.3g, max %.3g)" % self.flow_change)
+            self.log(f"sleeping: {len(sleep)} grains fell asleep, {len(woke)} woke{flow} at "
                      f"t = {O.time:.5g} s ({len(self.asleep)} asleep, {len(self.frozen)} frozen)")
         return bool(sleep or woke)
 
@@ -234,4 +293,5 @@ class Freezer:
 
     def counts(self):
         return {"frozen": len(self.frozen), "woken": self.woken, "asleep": len(self.asleep),
-                "fell_asleep": self.slept, "woke_from_sleep": self.woke_from_sleep}
+                "fell_asleep": self.slept, "woke_from_sleep": self.woke_from_sleep,
+                "woke_by_flow": self.woke_by_flow}

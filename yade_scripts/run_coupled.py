@@ -208,6 +208,13 @@ def start_freezing():
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     state["freezer"].paused = bool(state.get("held"))
     every = N * freezing.WAKE_EVERY_EXCHANGES
+    if state["freezer"].wake_force > 0:
+        # the sleepers' contact forces just ahead of the fluid's, on the same
+        # iterations as the check: their difference is the hydrodynamic force
+        k = next(i for i, e in enumerate(O.engines) if e.label == "foam")
+        O.engines = O.engines[:k] + [PyRunner(command="state['freezer'].before_fluid()",
+                                              iterPeriod=every, initRun=False,
+                                              label="before_fluid")] + O.engines[k:]
     O.engines = O.engines + [PyRunner(command="state['freezer'].check()", iterPeriod=every,
                                       initRun=False, label="wake")]
     log(f"freezing: {len(state['freezer'].frozen)} grains frozen, checked for waking "

@@ -173,6 +173,34 @@ if os.environ.get("SAND_BED_SLEEP"):
     O.run(100, True)
     out["sleep"]["woken_contacts"] = sum(1 for i in O.interactions if i.isReal and
                                          (i.id1 in set(woke) or i.id2 in set(woke)))
+    # waking by the flow: a fluid force on one sleeper far from the kick, added
+    # where FoamCoupling adds it (between before_fluid and the integrator)
+    from yadeimport import PyRunner
+    fr.wake_force = 0.3
+    kx, ky = start[mid][0], start[mid][1]
+    target = max(fr.asleep, key=lambda i: (O.bodies[i].state.pos[0] - kx) ** 2
+                 + (O.bodies[i].state.pos[1] - ky) ** 2 + 1e3 * O.bodies[i].state.pos[2])
+    r = O.bodies[target].shape.radius
+    weight = fr.buoyant_weight_per_m3 * 4.0 / 3.0 * math.pi * r ** 3
+    base = list(O.engines)
+    def one_step(force):
+        fluid = "O.forces.addF(%d, (%r, 0, 0))" % (target, force)
+        O.engines = base[:-1] + [PyRunner(command="fr.before_fluid()", iterPeriod=1),
+                                 PyRunner(command=fluid, iterPeriod=1), base[-1],
+                                 PyRunner(command="fr.check()", iterPeriod=1)]
+        O.run(1, True)
+        O.engines = base
+    globals()["fr"] = fr
+    one_step(0.0)                          # first check asleep: the reference force
+    one_step(0.2 * weight)                 # below the threshold: stays asleep
+    out["sleep"]["flow_below_threshold_asleep"] = target in fr.asleep
+    asleep_before = set(fr.asleep)
+    by_flow_before = fr.woke_by_flow
+    one_step(0.5 * weight)
+    out["sleep"].update({
+        "flow_target_awake": target not in fr.asleep,
+        "flow_woke_others": sorted(asleep_before - set(fr.asleep) - {target})[:20],
+        "woke_by_flow": fr.woke_by_flow - by_flow_before})
 
 print("RESULT " + json.dumps(out), flush=True)
 '''
@@ -381,3 +409,8 @@ def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_
     far = [xy for xy in out["woke_xy"] if abs(xy[0] - kx) > reach or abs(xy[1] - ky) > reach]
     assert not far, far[:5]
     assert out["woken_contacts"] > 0
+    # a fluid force change of 0.5 submerged weights (threshold 0.3) wakes that
+    # sleeper alone; 0.2 does not
+    assert out["flow_below_threshold_asleep"]
+    assert out["flow_target_awake"] and out["woke_by_flow"] == 1
+    assert out["flow_woke_others"] == []

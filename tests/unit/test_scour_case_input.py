@@ -45,3 +45,13 @@ def test_sleeping_is_for_sand_beds_only():
     with pytest.raises(case_mod.CaseError, match=r"scene.sleep_move_d50 = 0.01 .*'single_sphere'"):
         case_mod.load(ROOT / "cases" / "tencate2002", ["scene.sleep_move_d50=0.01"])
     assert case_mod.load(DEMO, ["scene.sleep_move_d50=0.01"]).scene.sleep_move_d50 == 0.01
+
+
+def test_sleep_wake_force_needs_sleeping():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_wake_force=0.05"])
+    assert "scene.sleep_wake_force" in str(e.value) and "sleep_move_d50" in str(e.value)
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_move_d50=0.01",
+                                                      "scene.sleep_wake_force=20"])
+    assert "scene.sleep_wake_force" in str(e.value) and "[0.0, 10.0]" in str(e.value)
