@@ -15,9 +15,12 @@ Deposition (``deposit``) is a preparation job, not the physics run:
   PACKING_MAX = 0.68 (a poured bed reaches 0.57 with friction 0.5, 0.59 with 0.1:
   measured; the margin covers thin beds of coarse grains), minus the grains that
   would overlap the pile;
-- dry, under the full gravity run.gravity_m_s2, with the case's grains (density,
-  contact time, restitution, friction: ViscElMat) and Cundall's local damping 0.3
-  (NewtonIntegrator.damping; deposition only);
+- under the full gravity run.gravity_m_s2 (a dry fall, for speed), with the case's
+  grains (density, contact time, restitution, friction: ViscElMat) and Cundall's
+  local damping 0.3 (NewtonIntegrator.damping; deposition only); once settled, the
+  gravity is scaled to the submerged weight, (rho_p - rho_f)/rho_p, and the bed
+  settles again: in the run the contacts carry the submerged weight only, and the
+  soft contacts' dry overlaps would otherwise spring back after the release;
 - DEM step dt = 0.3 * 2/omega_n, omega_n = sqrt(pi^2 + ln^2 e)/t_c, the same rule
   as scour/case.py dem_critical_step_s;
 - settled when, checked every CHECK_STEPS steps after the cloud's fall time,
@@ -71,7 +74,10 @@ except ImportError:  # pragma: no cover  (the repo root is not on the path)
 # Bump when the deposition procedure changes what it produces: old caches miss.
 # 2: settled = at most 0.1 % fast grains (1 required none: rattlers could hang it).
 # 3: PACKING_MAX 0.62 -> 0.68 (more grains deposited, then trimmed).
-ALGORITHM = 3
+# 4: relaxed under the submerged weight before the trim (was dry weight throughout:
+#    the soft contacts' overlaps then sprang back in the run, the far-field bed rose
+#    0.85 mm in the demo's first 0.5 s and the frozen lower bed could not follow).
+ALGORITHM = 4
 
 DAMPING = 0.3            # Cundall local damping, deposition only
 PACKING_MAX = 0.68       # grains for T + TRIM_MARGIN are counted at this packing
@@ -121,6 +127,7 @@ def bed_parameters(case):
         "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
         "seed": int(case["scene"]["seed"]),
         "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
+        "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"]),
     } | ({"bed_tile_m": _tile(case)} if _tile(case) else {})   # old keys stay valid
 
 
@@ -146,6 +153,10 @@ def check(case):
     W, L, H = _width(case), float(case["domain"]["max_m"][0]), float(case["domain"]["max_m"][2])
     R = 0.5 * float(case["pile"]["diameter_m"])
     xp = float(case["pile"]["x_m"])
+    rho_p, rho_f = float(case["grains"]["rho_kg_m3"]), float(case["fluid"]["rho_kg_m3"])
+    if not rho_p > rho_f:
+        raise CaseError(f"grains.rho_kg_m3 = {rho_p:g} kg/m3 is not above fluid.rho_kg_m3 = "
+                        f"{rho_f:g} kg/m3: such grains float, no bed can be deposited")
     if T < MIN_LAYERS * d50:
         raise CaseError(f"scene.bed_thickness_m = {T:g} m is thinner than {MIN_LAYERS} grain "
                         f"layers ({MIN_LAYERS} * grains.diameter_m = {MIN_LAYERS * d50:g} m); "
@@ -386,6 +397,14 @@ def _deposit(case, with_pile=True):
         t_fall = math.sqrt(2 * z_cloud / ((1 - DAMPING) * gmag))
         v_scale = math.sqrt(gmag * d50)
         st1 = _settle(ids, t_fall, 20 * t_fall + 1.0, v_scale, "deposition")
+        # In the run the contacts carry the submerged weight only: relax the soft
+        # contacts' overlaps to it here, not after the release
+        sub = (float(gr["rho_kg_m3"]) - float(case["fluid"]["rho_kg_m3"])) / float(gr["rho_kg_m3"])
+        O.engines[-1].gravity = tuple(sub * v for v in gravity)
+        v_sub = math.sqrt(sub) * v_scale
+        t_sub = t_fall / math.sqrt(sub)
+        st_sub = _settle(ids, 0.25 * t_sub, 0.5 + 10 * t_sub, v_sub,
+                         "relaxing under the submerged weight")
         pre = [(O.bodies[b].state.pos[0], O.bodies[b].state.pos[1], O.bodies[b].state.pos[2],
                 O.bodies[b].shape.radius) for b in ids]
         low = min(top for _, _, top in surface(case, pre, clear_d50=1.0 if with_pile else -1e9))
@@ -402,7 +421,7 @@ def _deposit(case, with_pile=True):
             else:
                 keep.append(b)
         ids = keep
-        st2 = _settle(ids, 0.25 * t_fall, 0.5 + 10 * t_fall, v_scale,
+        st2 = _settle(ids, 0.25 * t_sub, 0.5 + 10 * t_sub, v_sub,
                       "settling after the trim")
         grains = []
         for b in ids:
@@ -418,7 +437,8 @@ def _deposit(case, with_pile=True):
     vol_bulk = sum(_slice_volume(z, r, a, b) for _, _, z, r in grains)
     stats = {"grains": len(grains), "cloud": len(cloud), "deposited": n_deposited,
              "dt_s": critical_step(case), "steps": steps, "simulated_s": sim_t,
-             "fall_time_s": t_fall, "settle": st1, "resettle": st2,
+             "fall_time_s": t_fall, "settle": st1, "submerged": st_sub, "resettle": st2,
+             "submerged_weight_factor": sub,
              "packing": vol / ((area_box - math.pi * R * R) * T),
              "packing_bulk": vol_bulk / ((area_box - math.pi * R * R) * (b - a)),
              "deposit_wall_s": time.time() - wall0}
