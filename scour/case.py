@@ -234,6 +234,11 @@ class Scene(Section):
                                    "are frozen: not integrated, no contacts among them, still "
                                    "seen by the fluid; they wake when the local surface comes "
                                    "this close (yade_scripts/freezing.py; 0: none frozen)")
+    frozen_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                          doc="sand_bed: no grain within this horizontal "
+                                              "distance of the pile axis is frozen (the "
+                                              "scour hole's slopes fail deeper than "
+                                              "frozen_depth_m)")
     sleep_move_d50: float = si("1", 0.0, lo=0.0, hi=0.1,
                                doc="sand_bed: a grain that moved less than this (in d50) over a "
                                    "check interval (0.05 s), twice running, with nothing moving "
@@ -549,6 +554,11 @@ class Case:
             raise CaseError(f"scene.sleep_move_d50 = {self.scene.sleep_move_d50:g} puts resting "
                             f"grains of a sand bed to sleep, but scene.kind = "
                             f"'{self.scene.kind}': allowed 0 here")
+        if self.scene.frozen_exclusion_radius_m > 0 and self.scene.frozen_depth_m <= 0:
+            raise CaseError(f"scene.frozen_exclusion_radius_m = "
+                            f"{self.scene.frozen_exclusion_radius_m:g} m keeps grains near the "
+                            f"pile from freezing, but scene.frozen_depth_m = 0 freezes none: "
+                            f"set scene.frozen_depth_m or frozen_exclusion_radius_m = 0")
         if self.scene.sleep_wake_force > 0 and self.scene.sleep_move_d50 <= 0:
             raise CaseError(f"scene.sleep_wake_force = {self.scene.sleep_wake_force:g} wakes "
                             f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "

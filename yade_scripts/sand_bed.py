@@ -538,7 +538,8 @@ def add_bed(case, mat, grains):
     """Add the bed's grains to the current scene; (coupled_ids, frozen_ids).
 
     A grain whose top z + r is more than scene.frozen_depth_m below the bed top
-    scene.bed_thickness_m is frozen: dynamic = False, group mask 1 | STATIC_MASK
+    scene.bed_thickness_m, and not within scene.frozen_exclusion_radius_m of the
+    pile axis, is frozen: dynamic = False, group mask 1 | STATIC_MASK
     (frozen_depth_m <= 0: none); the coupled run keeps it in the coupling and
     wakes it (yade_scripts/freezing.py). Call exclude_frozen_pairs(collider)
     on the run's collider so that frozen grains never get contacts among themselves
@@ -547,10 +548,14 @@ def add_bed(case, mat, grains):
     T = float(case["scene"]["bed_thickness_m"])
     depth = float(case["scene"].get("frozen_depth_m", 0.0))
     z_freeze = T - depth if depth > 0 else -math.inf
+    # none frozen within scene.frozen_exclusion_radius_m of the pile axis: the
+    # scour hole's slopes fail deeper than the freezing depth
+    r_ex2 = float(case["scene"].get("frozen_exclusion_radius_m", 0.0)) ** 2
+    xp, yp = float(case["pile"]["x_m"]), 0.5 * _width(case)
     coupled, frozen = [], []
     for x, y, z, r in grains:
         b = sphere((x, y, z), r, material=mat)
-        if z + r < z_freeze:
+        if z + r < z_freeze and (x - xp) ** 2 + (y - yp) ** 2 >= r_ex2:
             b.dynamic = False
             b.groupMask = 1 | STATIC_MASK
             frozen.append(O.bodies.append(b))

@@ -97,6 +97,14 @@ if os.environ.get("SAND_BED_ADD"):
         "pile_z_top": max(O.bodies[b].shape.vertices[k][2] + O.bodies[b].state.pos[2]
                           for b in pile for k in range(3)),
     }
+    # scene.frozen_exclusion_radius_m: none frozen within it of the pile axis
+    ex = dict(case, scene=dict(case["scene"], frozen_exclusion_radius_m=0.02))
+    _, _, _, frozen_ex, _ = run_scene(ex)
+    axis = (case["pile"]["x_m"], 0.5 * case["domain"]["max_m"][1])
+    out["add"]["frozen_excluded"] = len(frozen_ex)
+    out["add"]["frozen_ex_closest_m"] = min(math.hypot(O.bodies[b].state.pos[0] - axis[0],
+                                                       O.bodies[b].state.pos[1] - axis[1])
+                                            for b in frozen_ex)
 
 if os.environ.get("SAND_BED_WAKE"):
     # dig a hole down to the frozen layer away from the pile, then let the freezer look
@@ -297,6 +305,8 @@ def test_bed_in_a_run_scene_with_frozen_deep_layers(bed):
     assert a["walls"] == 4 and a["wall_x"] == [CASE["scene"]["bed_x_range_m"][0]]
     assert a["pile_z_top"] == pytest.approx(CASE["domain"]["max_m"][2])
     assert a["pile_facets"] % 2 == 0 and a["pile_facets"] >= 32
+    # with scene.frozen_exclusion_radius_m = 0.02 m none is frozen that close to the axis
+    assert 0 < a["frozen_excluded"] < a["frozen"] and a["frozen_ex_closest_m"] >= 0.02
 
 
 def test_key_changes_with_the_bed_only():

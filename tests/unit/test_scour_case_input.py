@@ -55,3 +55,11 @@ def test_sleep_wake_force_needs_sleeping():
         case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_move_d50=0.01",
                                                       "scene.sleep_wake_force=20"])
     assert "scene.sleep_wake_force" in str(e.value) and "[0.0, 10.0]" in str(e.value)
+
+
+def test_frozen_exclusion_needs_freezing():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["scene.frozen_exclusion_radius_m=0.03"])
+    assert "scene.frozen_exclusion_radius_m" in str(e.value) and "frozen_depth_m" in str(e.value)
+    case_mod.load(ROOT / "cases" / "scour-demo", ["scene.frozen_depth_m=3.6e-3",
+                                                  "scene.frozen_exclusion_radius_m=0.03"])
