@@ -80,8 +80,8 @@ class Freezer:
         self.sleep_move = float(s.get("sleep_move_d50", 0.0)) * self.d50
         # no grain sleeps within this horizontal distance of the pile axis: the
         # scour hole, where the answer is, stays fully resolved
-        self.awake_r2 = float(s.get("sleep_exclusion_radius_m", 0.0)) ** 2
-        self.pile_xy = (float(case["pile"]["x_m"]), 0.5 * sand_bed._width(case))
+        self.awake_r = float(s.get("sleep_exclusion_radius_m", 0.0))
+        self.pile_xy = sand_bed.pile_axis(case)
         self.slept = self.woke_from_sleep = self.woke_by_flow = 0
         # waking by the flow: hydrodynamic force change over submerged weight
         self.wake_force = float(s.get("sleep_wake_force", 0.0))
@@ -156,7 +156,7 @@ class Freezer:
 
     def _may_sleep(self, p):
         """Outside scene.sleep_exclusion_radius_m of the pile axis."""
-        return (p[0] - self.pile_xy[0]) ** 2 + (p[1] - self.pile_xy[1]) ** 2 >= self.awake_r2
+        return sand_bed.off_pile_axis(self.pile_xy, p[0], p[1], self.awake_r)
 
     @staticmethod
     def _make_dynamic(b):
@@ -187,7 +187,8 @@ class Freezer:
                                 for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
         near, busy_near = around(active), around(busy)
         woke = [i for i in self.asleep if self._cell(O.bodies[i].state.pos) in near]
-        by_flow = [i for i in self._woken_by_flow() if i not in set(woke)] \
+        by_motion = set(woke)
+        by_flow = [i for i in self._woken_by_flow() if i not in by_motion] \
             if self.wake_force > 0 else []
         woke += by_flow
         for i in woke:

@@ -113,6 +113,16 @@ def _width(case):
     return float(case["domain"]["max_m"][1]) - float(case["domain"]["min_m"][1])
 
 
+def pile_axis(case):
+    """(x, y) of the pile axis, m: pile.x_m, mid-channel."""
+    return float(case["pile"]["x_m"]), 0.5 * _width(case)
+
+
+def off_pile_axis(axis, x, y, radius):
+    """True if (x, y) lies at least radius (m) from the pile axis (x, y) horizontally."""
+    return (x - axis[0]) ** 2 + (y - axis[1]) ** 2 >= radius * radius
+
+
 def bed_parameters(case):
     """Every input the deposited bed depends on (and nothing else)."""
     g, p = case["grains"], case["pile"]
@@ -226,7 +236,7 @@ def _pile_polygon(case):
 
 def _pile_facets(case, mat, z_top):
     n, Rp = _pile_polygon(case)
-    xc, yc = float(case["pile"]["x_m"]), 0.5 * _width(case)
+    xc, yc = pile_axis(case)
     pts = [(xc + Rp * math.cos(2 * math.pi * (i + 0.5) / n),
             yc + Rp * math.sin(2 * math.pi * (i + 0.5) / n)) for i in range(n)]
     facets = []
@@ -550,12 +560,12 @@ def add_bed(case, mat, grains):
     z_freeze = T - depth if depth > 0 else -math.inf
     # none frozen within scene.frozen_exclusion_radius_m of the pile axis: the
     # scour hole's slopes fail deeper than the freezing depth
-    r_ex2 = float(case["scene"].get("frozen_exclusion_radius_m", 0.0)) ** 2
-    xp, yp = float(case["pile"]["x_m"]), 0.5 * _width(case)
+    r_ex = float(case["scene"].get("frozen_exclusion_radius_m", 0.0))
+    axis = pile_axis(case)
     coupled, frozen = [], []
     for x, y, z, r in grains:
         b = sphere((x, y, z), r, material=mat)
-        if z + r < z_freeze and (x - xp) ** 2 + (y - yp) ** 2 >= r_ex2:
+        if z + r < z_freeze and off_pile_axis(axis, x, y, r_ex):
             b.dynamic = False
             b.groupMask = 1 | STATIC_MASK
             frozen.append(O.bodies.append(b))
