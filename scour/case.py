@@ -596,6 +596,10 @@ class Case:
         s, g, d = self.scene, self.grains, self.domain
         if d.kind != "pile_channel":
             raise CaseError("scene.kind = 'sand_bed' needs domain.kind = 'pile_channel'")
+        if not g.rho_kg_m3 > self.fluid.rho_kg_m3:
+            raise CaseError(f"grains.rho_kg_m3 = {g.rho_kg_m3:g} kg/m3 is not above "
+                            f"fluid.rho_kg_m3 = {self.fluid.rho_kg_m3:g} kg/m3: such grains "
+                            f"float, no bed can be deposited (allowed: rho_grains > rho_fluid)")
         if s.bed_thickness_m < 3 * g.diameter_m * (1 - 1e-9):
             raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m is thinner than "
                             f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): allowed range "

@@ -63,3 +63,9 @@ def test_frozen_exclusion_needs_freezing():
     assert "scene.frozen_exclusion_radius_m" in str(e.value) and "frozen_depth_m" in str(e.value)
     case_mod.load(ROOT / "cases" / "scour-demo", ["scene.frozen_depth_m=3.6e-3",
                                                   "scene.frozen_exclusion_radius_m=0.03"])
+
+
+def test_floating_grains_refused_before_launch():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["grains.rho_kg_m3=900"])
+    assert "grains.rho_kg_m3" in str(e.value) and "fluid.rho_kg_m3" in str(e.value)
