@@ -13,6 +13,8 @@ same simulated time (2.5 s by default), one at a time; one thing changes per set
                 yade_scripts/freezing.py; 2 d50 is the smallest depth the case allows)
     frozen_sleep  frozen2d plus sleeping resting grains (scene.sleep_move_d50 = 0.01), none
                 within 30 mm (1.5 D) of the pile axis
+    frozen_sleep_wake  frozen_sleep, and a sleeper wakes when its fluid force has changed
+                by 0.02 submerged weights (scene.sleep_wake_force)
 freezing_pairs() sets each bed's frozen run against its unfrozen one (speed-up, change
 of the maximum scour and of the hole volume), spread() the unfrozen beds' spread.
 
@@ -70,6 +72,9 @@ SETTINGS = [      # (label, overrides, what it is); the reference first
     ("frozen_sleep", ["scene.frozen_depth_m=3.6e-3", "scene.sleep_move_d50=0.01",
                       "scene.sleep_exclusion_radius_m=0.03"],
      "freezing below 2 d50 and sleeping resting grains (not within 1.5 D of the pile)"),
+    ("frozen_sleep_wake", ["scene.frozen_depth_m=3.6e-3", "scene.sleep_move_d50=0.01",
+                           "scene.sleep_exclusion_radius_m=0.03", "scene.sleep_wake_force=0.02"],
+     "frozen_sleep, and sleepers woken by a change of their fluid force (the recommendation)"),
 ]
 CSV_COLUMNS = ["setting", "cells", "dt_fluid_s", "dt_dem_s", "frozen_depth_m", "seed",
                "wall_s", "cpu_s", "max_scour_m", "max_scour_rel_error", "hole_volume_rel_error",
@@ -158,7 +163,7 @@ def add_errors(rows: list) -> None:
 
 
 FROZEN = "frozen2d"       # the frozen setting; "<bed>_frozen2d" is the same on another bed
-SKIPS = (FROZEN, "frozen_sleep")   # settings paired with their bed's run without skipping
+SKIPS = (FROZEN, "frozen_sleep", "frozen_sleep_wake")   # settings paired with their bed's run without skipping
 
 
 def _change(a: dict, b: dict, key: str):

@@ -292,6 +292,12 @@ class Coupling(Section):
     kernel_sigma_over_diameter: float = si("1", 0.0, lo=0.0, hi=10.0,
                                            doc="Gaussian kernel std over the grain diameter "
                                                "(the larger of the two rules wins)")
+    kernel_reuse_over_sigma: float = si("1", 0.0, lo=0.0, hi=0.5,
+                                        doc="keep a grain's kernel weights while it stays "
+                                            "within this fraction of the kernel std of where "
+                                            "they were made (0: only while it has not moved, "
+                                            "which is exact; the kernel centre errs by at "
+                                            "most this much otherwise)")
     eps_min: float = si("1", 0.3, lo=0.0, hi=1.0, lo_open=True, hi_open=True,
                         doc="floor of the fluid fraction")
     added_mass_coefficient: float = si("1", 0.0, lo=0.0, hi=2.0,

@@ -188,6 +188,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "velocitySampling": c.velocity_sampling,
         "kernelSigmaOverCell": repr(c.kernel_sigma_over_cell),
         "kernelSigmaOverDiameter": repr(c.kernel_sigma_over_diameter),
+        "kernelReuseOverSigma": repr(c.kernel_reuse_over_sigma),
         "epsMin": repr(c.eps_min),
         "addedMassCoefficient": repr(c.added_mass_coefficient),
         "pressureForce": "true" if c.pressure_force else "false",

@@ -22,6 +22,7 @@ import threading
 import time
 from pathlib import Path
 
+from . import checkpoint_files
 from . import case as case_mod
 from .atomic import write_json
 from . import render_foam
@@ -179,11 +180,12 @@ def _blowup(output: str, run_dir: Path) -> str:
                     f"to t = {times[-1] if times else '?'} s ({log.name})")
     if not what:
         return ""
-    # .<t>.tmp.yade.gz is a checkpoint still being written
-    ck = sorted((p for p in (run_dir / "yade" / "checkpoints").glob("*.yade.gz")
-                 if not p.name.startswith(".")), key=lambda p: float(p.name[:-len(".yade.gz")]))
-    last = (f"last good checkpoint: {ck[-1].relative_to(run_dir)} (scour run --resume "
-            f"{run_dir} continues from it)" if ck else "no checkpoint was written before it")
+    d = run_dir / "yade" / "checkpoints"
+    ck = checkpoint_files.names(d)
+    last = (f"last good checkpoint: "
+            f"{Path(checkpoint_files.scene_file(d, ck[-1])).relative_to(run_dir)} "
+            f"(scour run --resume {run_dir} continues from it)" if ck
+            else "no checkpoint was written before it")
     return f"{what}; {last}"
 
 
@@ -248,7 +250,7 @@ def resume_point(run_dir: Path) -> tuple:
     """(time name, t) of the newest checkpoint both sides hold, or a RunError."""
     ck = {}
     for f in (run_dir / "yade" / "checkpoints").glob("*.json"):
-        if (f.parent / (f.name[:-5] + ".yade.gz")).exists():
+        if checkpoint_files.scene_file(f.parent, f.name[:-5]):
             ck[round(float(f.name[:-5]), 9)] = f.name[:-5]
     fluid = run_dir / "fluid"
     ft = _times_in(fluid / "processor0", "U") if (fluid / "processor0").exists() \

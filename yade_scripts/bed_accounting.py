@@ -37,6 +37,8 @@ class BedAccount:
         gone = []
         for b in list(self.fcp.getIdList()):
             body = O.bodies[b]
+            if not body.dynamic:      # frozen or asleep: has not moved
+                continue
             p, r = body.state.pos, body.shape.radius
             if p[0] > self.L + r:
                 gone.append(b)

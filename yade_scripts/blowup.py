@@ -15,6 +15,8 @@ import os
 
 from yadeimport import O, Sphere, utils
 
+from scour import checkpoint_files
+
 
 class BlowupError(RuntimeError):
     """The DEM state became non-finite or exploded; the message names the grain."""
@@ -79,11 +81,8 @@ class BlowupGuard:
     def last_checkpoint(self):
         """Path of the newest DEM checkpoint (relative to the run), or None."""
         d = os.path.join(self.out_dir, "checkpoints")
-        try:
-            names = [f[:-8] for f in os.listdir(d) if f.endswith(".yade.gz")
-                     and not f.startswith(".")]
-        except OSError:
-            return None
+        names = checkpoint_files.names(d)
         if not names:
             return None
-        return f"yade/checkpoints/{max(names, key=float)}.yade.gz"
+        return "yade/" + os.path.relpath(checkpoint_files.scene_file(d, names[-1]),
+                                         self.out_dir)

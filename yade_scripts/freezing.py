@@ -21,8 +21,8 @@ the spin-up holds the bed (``paused``): its contact loop is off then.
 Sleeping (scene.sleep_move_d50 > 0): a moving grain that moved less than
 sleep_move_d50 * d50 over a check interval, twice running, with no grain moving more
 than that in its own and the 26 neighbouring cells (cubes of COLUMN_D50 * d50), is
-put to sleep: static like a frozen grain, and group mask 1 | STATIC_MASK |
-SLEEP_MASK. It wakes as soon as a grain in those 27 cells moves more than
+put to sleep: static like a frozen grain, with the same group mask 1 | STATIC_MASK
+(the checkpoint lists the sleepers). It wakes as soon as a grain in those 27 cells moves more than
 WAKE_FACTOR times the threshold (the activity spreads a cell per check, 2 d50 per
 0.05 s), or by the depth rule. No grain sleeps within
 scene.sleep_exclusion_radius_m of the pile axis. Sleepers count as the bed surface
@@ -39,7 +39,9 @@ sleep_wake_force times its submerged weight since its first check asleep: the
 scour hole or the horseshoe vortex reaching it, with no moving grain next to it.
 
 Dropping the contacts among static grains: the collider never creates a pair of
-two static bodies (the group mask), but a contact that exists stays, and YADE
+two static bodies (the group mask: YADE skips a pair only when both masks are equal
+and share avoidSelfInteractionMask, so frozen grains, sleepers, walls and pile
+facets all carry exactly 1 | STATIC_MASK), but a contact that exists stays, and YADE
 2023.02a's ``O.interactions.erase`` only resets it; the next step makes it real
 again while the two spheres overlap (erase + insertAtId of a copy does no better:
 the container keeps the old pair). So when grains fall asleep the freezer resets each
@@ -48,6 +50,9 @@ of their contacts with another static body, removes all non-real pairs
 pairs of the moving grains again. Contacts with a moving grain keep their history.
 Measured on the demo's 2.5 s state: 5,861 static-static contacts of 19,358 cost
 the contact loop 9.3 -> 3.9 ms per step once dropped (docs/performance.md).
+
+The checks walk the moving grains (``self.moving``) and the sleepers, not every
+body, and the frozen grains by column, highest first (they never move).
 """
 import math
 
@@ -67,7 +72,7 @@ WAKE_FACTOR = 5.0
 
 
 class Freezer:
-    def __init__(self, case, collider, log):
+    def __init__(self, case, collider, log, asleep_ids=None):
         s = case["scene"]
         self.depth = float(s["frozen_depth_m"])
         self.d50 = float(case["grains"]["diameter_m"])
@@ -91,15 +96,24 @@ class Freezer:
         self.flow_change = None   # median, 99th percentile, max of the last check
         self.contact_force = {}   # sleeper id -> its force before FoamCoupling added
         self.fluid_force0 = {}    # sleeper id -> hydrodynamic force at its first check
-        # frozen = grains (spheres) with the static bit and not the sleep bit;
-        # asleep = with both (a checkpoint keeps the masks)
+        # static grains (spheres with the static bit) are asleep if named so (the
+        # checkpoint lists them) or, from checkpoints before 2026-12-13, if they
+        # carry the sleep bit; the others are frozen
         grains = [b for b in O.bodies
                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
-        self.frozen = [b.id for b in grains if b.groupMask & sand_bed.STATIC_MASK
-                       and not b.groupMask & sand_bed.SLEEP_MASK]
-        self.asleep = {b.id for b in grains if b.groupMask & sand_bed.SLEEP_MASK}
+        named = set(asleep_ids or ())
+        static = [b for b in grains if b.groupMask & sand_bed.STATIC_MASK]
+        self.asleep = {b.id for b in static
+                       if b.id in named or b.groupMask & sand_bed.SLEEP_MASK}
+        self.frozen = [b.id for b in static if b.id not in self.asleep]
+        for b in static:      # one static mask for all: see _put_to_sleep
+            b.groupMask = 1 | sand_bed.STATIC_MASK
         self.fixtures = [b.id for b in O.bodies        # walls and pile facets
                          if b is not None and b.shape.__class__.__name__ != "Sphere"]
+        # the moving grains (neither frozen nor asleep): the checks walk these
+        # rather than every body (a Python pass over 2e4 bodies is 0.05-0.1 s)
+        self.moving = {b.id for b in grains} - set(self.frozen) - self.asleep
+        self._frozen_columns = None   # column -> [(top z, id)], highest first
         self.last_pos = {}        # moving grain id -> position at the last check
         self.quiet = set()        # moving grains quiet at the last check
         # columns that hold grains at all (not the pile's inside): only these
@@ -164,16 +178,23 @@ class Freezer:
         b.dynamic = True
         b.groupMask = 1
 
+    def _moving_bodies(self):
+        """The moving grains' bodies; grains erased since (left the domain) drop out."""
+        bodies = []
+        for i in list(self.moving):
+            b = O.bodies[i]
+            if b is None:
+                self.moving.discard(i)
+            else:
+                bodies.append(b)
+        return bodies
+
     def sleep_and_wake(self):
         """Put quiet grains to sleep and wake sleepers next to motion; True if any changed.
         "Next to" is the 27 cells around a moving grain's cell: the grains under a
         moving surface grain stay asleep until the motion comes down to them."""
-        frozen = set(self.frozen)
         active, busy, moves = set(), set(), {}
-        for b in O.bodies:
-            if (b is None or b.id in frozen or b.id in self.asleep
-                    or b.shape.__class__.__name__ != "Sphere"):
-                continue
+        for b in self._moving_bodies():
             p = b.state.pos
             q = self.last_pos.get(b.id)
             moved = math.inf if q is None else (p - q).norm()
@@ -195,6 +216,7 @@ class Freezer:
             b = O.bodies[i]
             self._make_dynamic(b)
             self.asleep.discard(i)
+            self.moving.add(i)
             self.fluid_force0.pop(i, None)
             self.last_pos[i] = b.state.pos
         quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
@@ -222,8 +244,14 @@ class Freezer:
         b.dynamic = False
         b.state.vel = (0, 0, 0)
         b.state.angVel = (0, 0, 0)
-        b.groupMask = 1 | sand_bed.STATIC_MASK | sand_bed.SLEEP_MASK
+        # the very mask of frozen grains and fixtures: YADE's collider skips a pair
+        # for avoidSelfInteractionMask only when the two masks are EQUAL, so a
+        # sleep bit of its own let the collider pair every sleeper with its frozen
+        # neighbours and the walls (measured at 4 s of the demo: 6,107 frozen-asleep
+        # and 842 wall-asleep contacts, 38 % of all, computed for nothing)
+        b.groupMask = 1 | sand_bed.STATIC_MASK
         self.asleep.add(i)
+        self.moving.discard(i)
         self.last_pos.pop(i, None)
 
     def wake(self, refresh=False):
@@ -234,30 +262,41 @@ class Freezer:
                 self._fresh_collider()
             return 0
         top = {}
-        frozen = set(self.frozen)
-        for b in O.bodies:   # moving grains and sleepers make the surface
-            if b is None or b.id in frozen or b.shape.__class__.__name__ != "Sphere":
-                continue
+        # moving grains and sleepers make the surface
+        surface = self._moving_bodies() + [O.bodies[i] for i in self.asleep]
+        for b in surface:
             p, r = b.state.pos, b.shape.radius
             k = self._column(p[0], p[1])
             z = p[2] + r
             if z > top.get(k, -math.inf):
                 top[k] = z
-        keep, woke = [], []
-        for i in self.frozen:
-            b = O.bodies[i]
-            p, r = b.state.pos, b.shape.radius
-            cx, cy = self._column(p[0], p[1])
+        if self._frozen_columns is None:
+            # frozen grains do not move: their columns and tops are fixed
+            self._frozen_columns = {}
+            for i in self.frozen:
+                b = O.bodies[i]
+                p, r = b.state.pos, b.shape.radius
+                self._frozen_columns.setdefault(self._column(p[0], p[1]), []).append(
+                    (p[2] + r, i))
+            for col in self._frozen_columns.values():
+                col.sort(reverse=True)
+        woke = []
+        for (cx, cy), col in self._frozen_columns.items():
             # the lowest surface around: a column with no moving grain is -inf
             low = min(top.get(k, -math.inf) for k in
                       ((cx + a, cy + c) for a in (-1, 0, 1) for c in (-1, 0, 1))
                       if k in self.bed_columns)
-            if p[2] + r > low - self.depth:
-                self._make_dynamic(b)
-                woke.append(i)
-            else:
-                keep.append(i)
+            n = 0   # highest first: the grains that wake are a prefix
+            while n < len(col) and col[n][0] > low - self.depth:
+                n += 1
+            woke += [i for _, i in col[:n]]
+            del col[:n]
+        for i in woke:
+            self._make_dynamic(O.bodies[i])
+            self.moving.add(i)
         if woke:
+            gone = set(woke)
+            keep = [i for i in self.frozen if i not in gone]
             self.frozen = keep
             self.woken += len(woke)
             self.log(f"freezing: {len(woke)} deep grains woke at t = {O.time:.5g} s "

@@ -28,6 +28,7 @@ from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up alre
 
 import engines  # noqa: E402
 from scour.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
+from scour import checkpoint_files  # noqa: E402
 import scene    # noqa: E402
 
 C = CASE["coupling"]
@@ -129,25 +130,26 @@ def checkpoint():
     d = os.path.join(OUT, "checkpoints")
     os.makedirs(d, exist_ok=True)
     name = f"{round(t, 6):g}"
-    tmp = os.path.join(d, f".{name}.tmp.yade.gz")
+    tmp = os.path.join(d, f".{name}.tmp{checkpoint_files.SCENE_EXT}")
     O.save(tmp)
-    os.replace(tmp, os.path.join(d, f"{name}.yade.gz"))
+    os.replace(tmp, os.path.join(d, name + checkpoint_files.SCENE_EXT))
     b = state["bed"]
     write_json(os.path.join(d, f"{name}.json"), {
         "t_s": t, "iter": O.iter, "iter0": state["iter0"], "t_coupling": state["t_coupling"],
         "ids": list(fcp.getIdList()), "held": state.get("held", []),
         "release_iter": state.get("release_iter"), "initial": b.initial,
-        "removed": b.removed, "lost": b.lost, "lost_ids": b.lost_ids})
+        "removed": b.removed, "lost": b.lost, "lost_ids": b.lost_ids,
+        "asleep": sorted(state["freezer"].asleep) if state.get("freezer") else []})
     # keep the two newest checkpoints
     olds = sorted((f for f in os.listdir(d) if f.endswith(".json")),
                   key=lambda f: float(f[:-5]))[:-2]
     for f in olds:
-        for ext in (".json", ".yade.gz"):
+        for ext in (".json",) + checkpoint_files.READ_EXTS:
             try:
                 os.remove(os.path.join(d, f[:-5] + ext))
             except OSError:
                 pass
-    log(f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}.yade.gz")
+    log(f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}{checkpoint_files.SCENE_EXT}")
 
 
 def blowup_check():
@@ -169,7 +171,10 @@ def resume_state():
         return None
     d = os.path.join(OUT, "checkpoints")
     meta = json.load(open(os.path.join(d, f"{t}.json")))
-    O.load(os.path.join(d, f"{t}.yade.gz"))
+    scene = checkpoint_files.scene_file(d, t)
+    if scene is None:
+        raise RuntimeError(f"checkpoint {t} has no scene file in {d}")
+    O.load(scene)
     return meta
 
 
@@ -204,7 +209,9 @@ def start_freezing():
     from yadeimport import PyRunner
     collider = next(e for e in O.engines if e.label == "collider")
     sand_bed.exclude_frozen_pairs(collider)
-    state["freezer"] = freezing.Freezer(CASE, collider, log)
+    resumed = state.get("resumed") or {}
+    state["freezer"] = freezing.Freezer(CASE, collider, log,
+                                        asleep_ids=resumed.get("asleep"))
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     state["freezer"].paused = bool(state.get("held"))
     every = N * freezing.WAKE_EVERY_EXCHANGES
@@ -243,9 +250,10 @@ def main():
     global fcp
     O.reset()
     resumed = resume_state()
+    state["resumed"] = resumed
     if resumed is not None:
         ids = resumed["ids"]
-        log(f"resumed from yade/checkpoints/{os.environ['SCOUR_RESUME_T']}.yade.gz: "
+        log(f"resumed from checkpoint {os.environ['SCOUR_RESUME_T']}: "
             f"t = {resumed['t_s']:.6g} s, iteration {resumed['iter']}, {len(ids)} coupled")
     else:
         ids = scene.build(CASE, log)

@@ -90,7 +90,7 @@ SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
-SLEEP_MASK = 4           # with STATIC_MASK: a grain put to sleep at rest (yade_scripts/freezing.py)
+SLEEP_MASK = 4           # sleepers in checkpoints before 2026-12-13 only (now listed in the checkpoint)
 MIN_LAYERS = 3
 
 

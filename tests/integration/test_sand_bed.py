@@ -154,6 +154,11 @@ if os.environ.get("SAND_BED_SLEEP"):
                     "interactions_asleep": len(O.interactions),
                     "sleeper_pairs": sum(1 for i in O.interactions
                                          if i.id1 in asleep and i.id2 in asleep),
+                    # sleepers with walls too (a sleeper mask unlike theirs let the
+                    # collider pair them again after every check)
+                    "static_pairs": sum(1 for i in O.interactions if i.isReal
+                                        and not O.bodies[i.id1].dynamic
+                                        and not O.bodies[i.id2].dynamic),
                     "sleepers_moved_max": 0.0}
     rest = [b for b in coupled if O.bodies[b].dynamic]   # the kick is then the only motion
     for b in rest:
@@ -167,6 +172,7 @@ if os.environ.get("SAND_BED_SLEEP"):
     b = O.bodies[mid]                     # the kick: wake one surface grain, throw it up
     b.dynamic, b.groupMask = True, 1
     fr.asleep.discard(mid)
+    fr.moving.add(mid)
     fr.last_pos[mid] = b.state.pos
     b.state.vel = (0, 0, 0.2)
     O.run(every // 4, True)
@@ -411,6 +417,7 @@ def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_
     print({k: v for k, v in out.items() if k != "woke_xy"})
     assert out["asleep"] > 0.4 * out["grains"]          # 0.4 s after placing: still settling
     assert out["sleeper_pairs"] == 0 and out["static_pairs_all_asleep"] == 0
+    assert out["static_pairs"] == 0
     assert out["interactions_asleep"] < 0.5 * out["interactions_before"]
     assert out["sleepers_moved_max"] == 0.0
     reach = 2 * 2.0 * CASE["grains"]["diameter_m"]     # the kicked grain's column +- one

@@ -87,6 +87,11 @@ def test_launcher_names_yade_blowup_and_checkpoint(tmp_path):
            "yade/checkpoints/1.yade.gz\nMPI_ABORT was invoked on rank 0\n")
     msg = run_mod._explain_failure(1, out, tmp_path, False)
     assert "grain 17" in msg and "DEM step 1210" in msg and "yade/checkpoints/1.yade.gz" in msg
+    # the uncompressed scenes written since, newest first, and not one still being written
+    (ck / "1.5.yade").write_text("x")
+    (ck / ".2.tmp.yade").write_text("x")
+    msg = run_mod._explain_failure(1, out, tmp_path, False)
+    assert "last good checkpoint: yade/checkpoints/1.5.yade" in msg
 
 
 def test_launcher_names_solver_blowup(tmp_path):

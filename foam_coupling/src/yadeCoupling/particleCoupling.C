@@ -143,6 +143,8 @@ particleCoupling::particleCoupling
     checkBalance_(true),
     displacementFlow_(true),
     candRebuilt_(0),
+    reuseOverSigma_(0),
+    nReused_(0),
     historyForce_(false),
     bassetKernel_(false),
     advectHistory_(false),
@@ -212,6 +214,10 @@ void particleCoupling::readSettings()
     ];
     sigmaOverCell_ = boundedEntry(d, "kernelSigmaOverCell", 0.1, 10, false, false);
     sigmaOverDiameter_ = boundedEntry(d, "kernelSigmaOverDiameter", 0, 10, false, false);
+    reuseOverSigma_ =
+        d.found("kernelReuseOverSigma")
+      ? boundedEntry(d, "kernelReuseOverSigma", 0, 0.5, false, false)
+      : 0;
     epsMin_ = boundedEntry(d, "epsMin", 0, 1, true, true);
     Cm_ = boundedEntry(d, "addedMassCoefficient", 0, 2, false, false);
     pressureForce_ = d.get<bool>("pressureForce");
@@ -362,12 +368,31 @@ void particleCoupling::locate()
         label c = -1;
         if (bb.contains(x))
         {
+            // The last cell, then its face neighbours, by the face-plane test
+            // (a dot product per face: exact for convex cells, and a shared
+            // face splits space the same way for both its cells); the octree
+            // only for a grain that jumped further. Tet decomposition on each
+            // test made this stage 0.8 us per grain (16.8 ms per demo exchange).
             const label h = hint_[i];
-            if (h >= 0 && h < mesh_.nCells() && mesh_.pointInCell(x, h))
+            if (h >= 0 && h < mesh_.nCells())
             {
-                c = h;
+                if (mesh_.pointInCell(x, h, polyMesh::FACE_PLANES))
+                {
+                    c = h;
+                }
+                else
+                {
+                    for (const label nb : mesh_.cellCells()[h])
+                    {
+                        if (mesh_.pointInCell(x, nb, polyMesh::FACE_PLANES))
+                        {
+                            c = nb;
+                            break;
+                        }
+                    }
+                }
             }
-            else
+            if (c < 0)
             {
                 c = mesh_.findCell(x);
             }
@@ -404,14 +429,14 @@ void particleCoupling::mapGrains()
 
     cells_.setSize(n);
     weights_.setSize(n);
-    forAll(cells_, i)
-    {
-        cells_[i].clear();
-        weights_[i].clear();
-    }
 
     if (mapping_ == mapping::centroid)
     {
+        forAll(cells_, i)
+        {
+            cells_[i].clear();
+            weights_[i].clear();
+        }
         forAll(cellOf_, i)
         {
             if (cellOf_[i] >= 0)
@@ -464,17 +489,49 @@ void particleCoupling::mapGrains()
         candCentre_.setSize(n);
         candReach_.setSize(n);
         candReach_ = -1;
+        mapCentre_.setSize(n);
+        mapSigma_.setSize(n);
+        mapRadius_.setSize(n);
+        mapOwner_.setSize(n);
+        mapOwner_ = -1;
     }
     candRebuilt_ = 0;
+    nReused_ = 0;
+    // Whether a grain's weights are kept is decided from what every rank
+    // knows alike (position, radius, sigma, elected owner), so the ranks agree
+    // on which grains are renormalised below.
+    boolList fresh(n, true);
 
     for (label i = 0; i < n; ++i)
     {
-        if (exchange_->owner(i) < 0)
+        const point x = exchange_->position(i);
+        const scalar s = sigma_[i];
+        const label owner = exchange_->owner(i);
+        if
+        (
+            owner >= 0
+         && owner == mapOwner_[i]
+         && s == mapSigma_[i]
+         && exchange_->radius(i) == mapRadius_[i]
+         && mag(x - mapCentre_[i]) <= reuseOverSigma_*s
+        )
+        {
+            // Kernel centre within the tolerance of where these normalised
+            // weights were made (exactly there for a frozen or sleeping grain)
+            fresh[i] = false;
+            ++nReused_;
+            continue;
+        }
+        cells_[i].clear();
+        weights_[i].clear();
+        mapOwner_[i] = owner;
+        if (owner < 0)
         {
             continue;
         }
-        const point x = exchange_->position(i);
-        const scalar s = sigma_[i];
+        mapCentre_[i] = x;
+        mapSigma_[i] = s;
+        mapRadius_[i] = exchange_->radius(i);
         const scalar reach = 3*s;
         const treeBoundBox box(x - vector::one*reach, x + vector::one*reach);
         bool ownCellTaken = false;
@@ -487,10 +544,22 @@ void particleCoupling::mapGrains()
                 const scalar R = 1.5*reach;
                 candCentre_[i] = x;
                 candReach_[i] = R;
-                candCells_[i] = tree.findBox
+                const labelList inBox
                 (
-                    treeBoundBox(x - vector::one*R, x + vector::one*R)
+                    tree.findBox(treeBoundBox(x - vector::one*R, x + vector::one*R))
                 );
+                // Only the centres within R of x: every cell a grain within
+                // R - reach of x can reach is among them, and the ball holds
+                // about half the box's cells, so the loop below halves
+                DynamicList<label>& cand = candCells_[i];
+                cand.clear();
+                for (const label c : inBox)
+                {
+                    if (magSqr(C[c] - x) <= sqr(R))
+                    {
+                        cand.append(c);
+                    }
+                }
                 ++candRebuilt_;
             }
             for (const label c : candCells_[i])
@@ -517,6 +586,10 @@ void particleCoupling::mapGrains()
 
     forAll(weights_, i)
     {
+        if (!fresh[i])
+        {
+            continue;
+        }
         for (scalar& w : weights_[i])
         {
             w /= W[i];
@@ -1128,7 +1201,8 @@ bool particleCoupling::exchange()
     Info<< "Coupling: " << exchange_->size() << " grains, stage wall s: receive "
         << tWait << ", locate " << tLocate << ", map+eps " << tMap << ", forces "
         << tForces << ", send " << tSend << ", sources " << tSources
-        << ", kernel lists rebuilt " << candRebuilt_ << endl;
+        << ", kernel lists rebuilt " << candRebuilt_
+        << ", kernel weights kept " << nReused_ << endl;
     lastExchangeWrote_ = mesh_.time().writeTime();
     if (lastExchangeWrote_)
     {

@@ -134,6 +134,16 @@ private:
         scalarField candReach_;
         label candRebuilt_;         //!< lists rebuilt in the last exchange
 
+        //- Kernel weights kept while the grain stays within reuseOverSigma_
+        //  sigma of mapCentre_ (0: only while it has not moved at all, which
+        //  is exact); the state they were made with, per index
+        scalar reuseOverSigma_;
+        pointField mapCentre_;
+        scalarField mapSigma_;
+        scalarField mapRadius_;
+        labelList mapOwner_;
+        label nReused_;             //!< grains whose weights were kept
+
     // Per-exchange state
 
         labelList cellOf_;          //!< local cell per grain, -1 if not here
