@@ -160,6 +160,14 @@ if os.environ.get("SAND_BED_SLEEP"):
                                         and not O.bodies[i.id1].dynamic
                                         and not O.bodies[i.id2].dynamic),
                     "sleepers_moved_max": 0.0}
+    # a resumed run's freezer: the checkpoint's list tells sleepers from frozen grains
+    # (both carry the same mask)
+    again = freezing.Freezer(case, collider, print, asleep_ids=sorted(fr.asleep))
+    out["sleep"]["resumed_same"] = (again.asleep == fr.asleep
+                                    and sorted(again.frozen) == sorted(fr.frozen)
+                                    and again.moving == fr.moving)
+    out["sleep"]["resumed_unnamed_asleep"] = len(
+        freezing.Freezer(case, collider, print).asleep)
     rest = [b for b in coupled if O.bodies[b].dynamic]   # the kick is then the only motion
     for b in rest:
         fr._put_to_sleep(b)
@@ -418,6 +426,7 @@ def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_
     assert out["asleep"] > 0.4 * out["grains"]          # 0.4 s after placing: still settling
     assert out["sleeper_pairs"] == 0 and out["static_pairs_all_asleep"] == 0
     assert out["static_pairs"] == 0
+    assert out["resumed_same"] and out["resumed_unnamed_asleep"] == 0
     assert out["interactions_asleep"] < 0.5 * out["interactions_before"]
     assert out["sleepers_moved_max"] == 0.0
     reach = 2 * 2.0 * CASE["grains"]["diameter_m"]     # the kicked grain's column +- one
