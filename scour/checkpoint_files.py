@@ -35,3 +35,9 @@ def names(directory) -> list:
             if f.endswith(ext):
                 out.add(f[:-len(ext)])
     return sorted(out, key=float)
+
+
+def newest(directory):
+    """Path of the newest complete checkpoint scene, or None."""
+    n = names(directory)
+    return scene_file(directory, n[-1]) if n else None

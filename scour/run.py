@@ -180,12 +180,9 @@ def _blowup(output: str, run_dir: Path) -> str:
                     f"to t = {times[-1] if times else '?'} s ({log.name})")
     if not what:
         return ""
-    d = run_dir / "yade" / "checkpoints"
-    ck = checkpoint_files.names(d)
-    last = (f"last good checkpoint: "
-            f"{Path(checkpoint_files.scene_file(d, ck[-1])).relative_to(run_dir)} "
-            f"(scour run --resume {run_dir} continues from it)" if ck
-            else "no checkpoint was written before it")
+    ck = checkpoint_files.newest(run_dir / "yade" / "checkpoints")
+    last = (f"last good checkpoint: {Path(ck).relative_to(run_dir)} (scour run --resume "
+            f"{run_dir} continues from it)" if ck else "no checkpoint was written before it")
     return f"{what}; {last}"
 
 

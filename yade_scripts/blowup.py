@@ -80,9 +80,5 @@ class BlowupGuard:
 
     def last_checkpoint(self):
         """Path of the newest DEM checkpoint (relative to the run), or None."""
-        d = os.path.join(self.out_dir, "checkpoints")
-        names = checkpoint_files.names(d)
-        if not names:
-            return None
-        return "yade/" + os.path.relpath(checkpoint_files.scene_file(d, names[-1]),
-                                         self.out_dir)
+        p = checkpoint_files.newest(os.path.join(self.out_dir, "checkpoints"))
+        return None if p is None else f"yade/checkpoints/{os.path.basename(p)}"

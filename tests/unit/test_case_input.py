@@ -27,6 +27,8 @@ def test_shipped_cases_are_valid():
     ("coupling.eps_min=1.5", ["coupling.eps_min", "1.5"]),
     ("fluid.mu_Pa_s=0", ["fluid.mu_Pa_s", "(0.0, 1000.0]"]),
     ("coupling.drag=\"Magic\"", ["coupling.drag", "Magic", "SchillerNaumann"]),
+    ("coupling.kernel_reuse_over_sigma=0.6",
+     ["coupling.kernel_reuse_over_sigma", "0.6", "[0.0, 0.5]"]),
 ])
 def test_out_of_range_is_named(override, words):
     with pytest.raises(case_mod.CaseError) as e:

@@ -1165,6 +1165,13 @@ bool particleCoupling::exchange()
         matchHistory();
     }
     tLocate = clock.timeIncrement();
+    if (lastExchangeWrote_)
+    {
+        // A run resumed from the fields just written makes every grain's
+        // weights afresh; so does the uninterrupted run, or the two part
+        // (kept weights are history that the restart files do not hold)
+        mapOwner_ = -1;
+    }
     mapGrains();
     updateVoidFraction();
     tMap = clock.timeIncrement();
