@@ -97,7 +97,7 @@ from pathlib import Path
 
 import numpy as np
 
-from scour.atomic import write_json, write_text
+from scour.core.atomic import write_json, write_text
 
 #: Bed surface: solid fraction at the surface (a third of a poured random packing's ~0.6).
 PHI_THRESHOLD = 0.2

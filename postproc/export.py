@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from scour.atomic import write_json
+from scour.core.atomic import write_json
 
-from . import readers
+from postproc import readers
 
 
 def grains_vtk(run_dir, time: str):

@@ -41,7 +41,7 @@ from pathlib import Path
 import numpy as np
 
 from scour import case as case_mod
-from scour.atomic import write_json, write_text
+from scour.core.atomic import write_json, write_text
 
 #: Heights of the paper's velocity profiles (m above the bed).
 PROFILE_HEIGHTS_M = (0.05, 0.10)
@@ -536,7 +536,7 @@ def analyse(run_dir, out_dir=None) -> dict:
     strouhal, shedding_cycles, cd_mean (and strouhal_note, f_hz, ...)
     cells, fields_used ('mean' | 'instantaneous'), time_s
     """
-    from scour.inflow_profile import LogLawInflow
+    from scour.foam.inflow_profile import LogLawInflow
     run_dir = Path(run_dir)
     out_dir = Path(out_dir) if out_dir is not None else run_dir / "pile_flow"
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -13,9 +13,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from scour.atomic import write_json
+from scour.core.atomic import write_json
 
-from . import bed
+from postproc import bed
 
 
 def finish(run_dir, record: dict) -> dict:
@@ -44,8 +44,9 @@ def finish(run_dir, record: dict) -> dict:
 
 
 def _equilibrium(run_dir: Path, max_scour_m: float) -> dict:
-    from scour import case as case_mod, sediment
-    from . import equilibrium
+    from scour import case as case_mod
+    from scour.case import sediment
+    from postproc import equilibrium
     c = case_mod.load(run_dir / "case.json")
     n = sediment.numbers(c)
     D = c.pile.diameter_m

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from scour.atomic import write_text
+from scour.core.atomic import write_text
 
 DATA = Path(__file__).resolve().parent.parent / "cases" / "tencate2002" / "validation" / "data"
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from scour import tables
+from scour.core import tables
 
 COLOURS = {"bounded": "tab:green", "blew-up-detected": "tab:red", "unbounded": "tab:orange",
            "failed-other": "tab:purple", "silent-NaN": "black", "hung": "tab:brown",

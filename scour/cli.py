@@ -6,7 +6,9 @@ import sys
 import time
 from pathlib import Path
 
-from . import case as case_mod
+from scour import case as case_mod
+from scour.core.errors import RunError
+from scour.core.paths import resolve_case
 
 
 def _load(args):
@@ -18,23 +20,12 @@ def _load(args):
     return case_mod.load(resolve_case(args.case), over)
 
 
-def resolve_case(name: str) -> Path:
-    p = Path(name)
-    if p.exists():
-        return p
-    root = Path(__file__).resolve().parent.parent / "cases"
-    if (root / name).exists():
-        return root / name
-    raise case_mod.CaseError(f"case {name!r} not found (neither a path nor cases/{name}); "
-                             f"known: {sorted(q.name for q in root.iterdir() if q.is_dir())}")
-
-
 def _fmt(v) -> str:
     return "-" if v is None else f"{v:.3g}"
 
 
 def _stability_warnings(c, prefix: str) -> None:
-    from . import guards
+    from scour.case import guards
     for w in guards.warnings(c):
         print(f"{prefix}{w}", flush=True)
 
@@ -50,14 +41,14 @@ def cmd_check(args) -> int:
               f"(u {u:.3g} m/s, cell {dx:.3g} m){extra})")
         return 0
     if c.scene.kind == "sand_bed":
-        from . import sediment
+        from scour.case import sediment
         print(f"case {c.name}: sediment: {sediment.describe(c)}")
     print(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
           f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
           f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s; "
           f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
           f"St {c.stokes_number:.3g})")
-    from . import lag_stability
+    from scour.case import lag_stability
     r = lag_stability.analyse(c)
     print(f"case {c.name}: drag exchange: fluid fraction {r.eps:.3g} ({r.where}), slip gain "
           f"{r.factor:.3g} per exchange, dt_fluid limit {r.dt_limit_s:.4g} s")
@@ -65,10 +56,10 @@ def cmd_check(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from . import run
+    from scour.launch import resume, run
     if args.resume:
         out = Path(args.resume)
-        rec = run.resume(out)
+        rec = resume.resume(out)
         c = case_mod.load(out / "case.json")
         return _finish_run(c, out, rec)
     if not args.case:
@@ -82,7 +73,7 @@ def cmd_run(args) -> int:
               flush=True)
     else:
         if c.scene.kind == "sand_bed":
-            from . import sediment
+            from scour.case import sediment
             n = sediment.numbers(c)
             print(f"[scour] {c.name}: {sediment.describe(c)}", flush=True)
             if not n["clear_water"]:
@@ -128,11 +119,11 @@ def _finish_run(c, out, rec) -> int:
 def cmd_validate(args) -> int:
     out = Path(args.out or f"runs/validate-{args.what}")
     if args.what == "settling":
-        from . import validate_settling
+        from scour.validate import settling as validate_settling
         validate_settling.main(args.case, out, args.set or [])
         print(f"[validate] summary: {out}/summary.md")
         return 0
-    from . import validate_pile
+    from scour.validate import rigid_pile as validate_pile
     extra = list(args.set or [])
     if args.fluid_ranks:
         extra.append(f"run.fluid_ranks={args.fluid_ranks}")
@@ -155,13 +146,13 @@ def cmd_export_bed(args) -> int:
 
 def cmd_bench(args) -> int:
     if args.what in ("profile", "exchange"):
-        from . import bench_profile
+        from scour.bench import profile as bench_profile
         return bench_profile.command(args)
     if args.what == "stability":
-        from . import bench_stability
+        from scour.bench import stability as bench_stability
         return bench_stability.command(args)
     if args.what == "scour":
-        from . import bench_scour
+        from scour.bench import scour_case as bench_scour
         rows = bench_scour.main(args.target or bench_scour.DEFAULT_CASE,
                                 Path(args.out or "runs/bench-scour"),
                                 end_s=args.end_time or bench_scour.DEFAULT_END_S,
@@ -170,14 +161,14 @@ def cmd_bench(args) -> int:
     if args.pareto:
         if args.case not in (None, "E4", "E1"):
             raise case_mod.CaseError(f"bench settling --pareto --case {args.case!r}: E4 or E1")
-        from . import bench_pareto
+        from scour.bench import pareto as bench_pareto
         out = Path(args.out or "runs/bench-settling-pareto")
         rows = bench_pareto.main(args.case or "E4", out, end_time=args.end_time)
         print(f"[bench] table: {out}/bench_pareto.md, plot: {out}/bench_pareto.png")
         return 1 if any(r.get("failed") for r in rows) else 0
     if args.case not in (None, "E1", "E3", "E4", "all"):
         raise case_mod.CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
-    from . import bench_settling
+    from scour.bench import settling as bench_settling
     out = Path(args.out or f"runs/bench-{args.what}")
     rows = bench_settling.main(args.case, out, paper_box=args.paper_box,
                                fine_mesh=args.fine_mesh, end_time=args.end_time)
@@ -186,7 +177,7 @@ def cmd_bench(args) -> int:
 
 
 def cmd_sweep(args) -> int:
-    from . import sweep
+    from scour.study import sweep
     return sweep.command(args)
 
 
@@ -271,7 +262,6 @@ def main(argv=None) -> int:
     w.add_argument("--base", help="base case (overrides the study's)")
     w.set_defaults(fn=cmd_sweep)
     args = ap.parse_args(argv)
-    from .run import RunError
     try:
         return args.fn(args)
     except case_mod.CaseError as e:

@@ -33,7 +33,7 @@ def built():
 def run_case(built, tmp_path):
     """Run a case from cases/ with overrides; returns the run directory."""
     from scour import case as case_mod
-    from scour import run as run_mod
+    from scour.launch import run as run_mod
 
     def _run(name, *overrides, out=None):
         c = case_mod.load(ROOT / "cases" / name, overrides)

@@ -12,7 +12,7 @@ import os
 
 from yadeimport import O, Sphere
 
-from scour.atomic import write_text
+from scour.core.atomic import write_text
 
 
 class BedAccount:

@@ -15,7 +15,7 @@ import os
 
 from yadeimport import O, Sphere, utils
 
-from scour import checkpoint_files
+from scour.core import checkpoint_files
 
 
 class BlowupError(RuntimeError):

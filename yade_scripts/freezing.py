@@ -96,15 +96,13 @@ class Freezer:
         self.flow_change = None   # median, 99th percentile, max of the last check
         self.contact_force = {}   # sleeper id -> its force before FoamCoupling added
         self.fluid_force0 = {}    # sleeper id -> hydrodynamic force at its first check
-        # static grains (spheres with the static bit) are asleep if named so (the
-        # checkpoint lists them) or, from checkpoints before 2026-12-13, if they
-        # carry the sleep bit; the others are frozen
+        # static grains (spheres with the static bit) are asleep if the checkpoint
+        # lists them so; the others are frozen
         grains = [b for b in O.bodies
                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
         named = set(asleep_ids or ())
         static = [b for b in grains if b.groupMask & sand_bed.STATIC_MASK]
-        self.asleep = {b.id for b in static
-                       if b.id in named or b.groupMask & sand_bed.SLEEP_MASK}
+        self.asleep = {b.id for b in static if b.id in named}
         self.frozen = [b.id for b in static if b.id not in self.asleep]
         for b in static:      # one static mask for all: see _put_to_sleep
             b.groupMask = 1 | sand_bed.STATIC_MASK

@@ -27,9 +27,9 @@ initMPI()                     # the one collective split YADE takes part in (col
 from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up already
 
 import engines  # noqa: E402
-from scour.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
-from scour import checkpoint_files  # noqa: E402
-from scour import lifeline  # noqa: E402
+from scour.core.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
+from scour.core import checkpoint_files  # noqa: E402
+from scour.core import lifeline  # noqa: E402
 
 lifeline.die_with_parent()    # with mpiexec: a killed `scour run` leaves no DEM running
 import scene    # noqa: E402

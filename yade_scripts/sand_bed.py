@@ -65,11 +65,7 @@ try:
 except ImportError:  # no YADE: bed_key, check, surface and the cache files still work
     O = None
 
-try:
-    from scour.case import CaseError
-except ImportError:  # pragma: no cover  (the repo root is not on the path)
-    class CaseError(ValueError):
-        pass
+from scour.case import CaseError, from_dict
 
 # Bump when the deposition procedure changes what it produces: old caches miss.
 # 2: settled = at most 0.1 % fast grains (1 required none: rattlers could hang it).
@@ -90,8 +86,6 @@ SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
-SLEEP_MASK = 4           # sleepers in checkpoints before 2026-12-13 only (now listed in the checkpoint)
-MIN_LAYERS = 3
 
 
 class BedError(RuntimeError):
@@ -154,40 +148,9 @@ def bed_key(case):
 
 
 def check(case):
-    """Refuse a bed that cannot be built, naming the parameter."""
-    if case["domain"].get("kind", "pile_channel") != "pile_channel":
-        raise CaseError(f"domain.kind = {case['domain']['kind']!r}: a sand bed needs "
-                        f"'pile_channel'")
-    T, x0, x1 = _bed(case)
-    d50 = float(case["grains"]["diameter_m"])
-    W, L, H = _width(case), float(case["domain"]["max_m"][0]), float(case["domain"]["max_m"][2])
-    R = 0.5 * float(case["pile"]["diameter_m"])
-    xp = float(case["pile"]["x_m"])
-    rho_p, rho_f = float(case["grains"]["rho_kg_m3"]), float(case["fluid"]["rho_kg_m3"])
-    if not rho_p > rho_f:
-        raise CaseError(f"grains.rho_kg_m3 = {rho_p:g} kg/m3 is not above fluid.rho_kg_m3 = "
-                        f"{rho_f:g} kg/m3: such grains float, no bed can be deposited")
-    if T < MIN_LAYERS * d50:
-        raise CaseError(f"scene.bed_thickness_m = {T:g} m is thinner than {MIN_LAYERS} grain "
-                        f"layers ({MIN_LAYERS} * grains.diameter_m = {MIN_LAYERS * d50:g} m); "
-                        f"allowed range [{MIN_LAYERS * d50:g}, {H:g}) m")
-    if not T < H:
-        raise CaseError(f"scene.bed_thickness_m = {T:g} m reaches the channel top "
-                        f"domain.max_m[2] = {H:g} m")
-    if not (0.0 <= x0 < x1 <= L):
-        raise CaseError(f"scene.bed_x_range_m = [{x0:g}, {x1:g}] m must satisfy "
-                        f"0 <= x0 < x1 <= domain.max_m[0] = {L:g} m")
-    lo, hi = x0 + R + 2 * d50, x1 - R - 2 * d50      # as scour/case.py: 2 grains of bed
-    if not (lo <= xp <= hi):
-        raise CaseError(f"pile.x_m = {xp:g} m puts the pile (radius {R:g} m) outside the bed "
-                        f"scene.bed_x_range_m = [{x0:g}, {x1:g}] m: allowed range "
-                        f"[{lo:.4g}, {hi:.4g}] m")
-    if not 2 * R + 2 * d50 < W:
-        raise CaseError(f"pile.diameter_m = {2 * R:g} m leaves no room for grains across the "
-                        f"channel width domain.max_m[1] = {W:g} m")
-    if float(case["scene"].get("frozen_depth_m", 0.0)) > T:
-        raise CaseError(f"scene.frozen_depth_m = {case['scene']['frozen_depth_m']:g} m is "
-                        f"deeper than the bed (scene.bed_thickness_m = {T:g} m)")
+    """Refuse a bed that cannot be built, naming the parameter: the case's own checks
+    (scour/case/checks.py), so this side and `scour check` refuse the same inputs."""
+    from_dict(case)
 
 
 def surface(case, grains, cell_d50=2.0, clear_d50=1.0):
@@ -518,7 +481,7 @@ def load_or_deposit(case, cache_dir):
     info: key, path, cache ('hit' or 'miss'), grains, deposit_wall_s (0 on a hit;
     the deposition's own wall time on a miss, also kept in bed-<key>.json), wall_s.
     """
-    from scour.atomic import write_json, write_text
+    from scour.core.atomic import write_json, write_text
     t0 = time.time()
     check(case)
     key = bed_key(case)

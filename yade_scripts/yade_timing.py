@@ -6,7 +6,7 @@ waiting for the fluid; I/O = the snapshot and checkpoint PyRunners.
 """
 from yadeimport import O
 
-from scour.atomic import write_json
+from scour.core.atomic import write_json
 
 
 def write(path, loop_wall_s, process_wall_s):

@@ -53,10 +53,12 @@ def test_refused_without_expert_flag(built, tmp_path):
 
 def test_fluid_explosion_is_named(built, tmp_path):
     from scour import case as case_mod
-    from scour import run as run_mod
+    from scour.core.errors import RunError
+    from scour.launch import prepare as prepare_mod
+    from scour.launch import run as run_mod
     c = case_mod.load(ROOT / "cases" / "resting_bed", ["run.stall_timeout_s=30"])
     out = tmp_path / "run"
-    run_mod.prepare(c, out)
+    prepare_mod.prepare(c, out)
     # plant 1e30 m/s in the initial velocity of cell 904 (top layer, centre: no grain
     # samples it, so the exchange passes and the solve carries it)
     u = out / "fluid" / "0" / "U"
@@ -70,7 +72,7 @@ def test_fluid_explosion_is_named(built, tmp_path):
     t0 = time.time()
     try:
         run_mod.launch(c, out, echo=False, resume_t=None, prepared=True)
-    except run_mod.RunError as e:
+    except RunError as e:
         msg = str(e)
     else:
         raise AssertionError("the run with 1e30 m/s in U completed")

@@ -5,8 +5,8 @@ import numpy as np
 
 from postproc import pile_flow
 from scour import case as case_mod
-from scour import run as run_mod
-from scour import validate_pile
+from scour.launch import run as run_mod
+from scour.validate import rigid_pile as validate_pile
 
 from conftest import ROOT
 

@@ -231,7 +231,7 @@ print("RESULT " + json.dumps(out), flush=True)
 def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
-    from scour.run import _yadeimport_link
+    from scour.launch.environment import yadeimport_link as _yadeimport_link
     _yadeimport_link()
     (tmp_path / "case.json").write_text(json.dumps(case))
     (tmp_path / "driver.py").write_text(DRIVER)

@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from conftest import ROOT
-from scour import run as run_mod
+from scour.launch import resume as run_mod
 
 OVERRIDES = ["--set", "run.end_time_s=0.2", "--set", "run.write_interval_s=0.05"]
 

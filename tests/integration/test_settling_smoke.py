@@ -2,8 +2,9 @@
 experiment (the full four-case validation is `scour validate settling`)."""
 import numpy as np
 
-from postproc import readers, settling
-from scour import validate_settling
+from postproc import readers
+from postproc import settling
+from scour.validate import settling as validate_settling
 
 
 def test_e4_acceleration_matches_experiment(run_case, tmp_path):

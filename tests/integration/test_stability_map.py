@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from scour import bench_stability as bs
+from scour.bench import stability as bs
 
 POINTS = ("corner_safe", "base", "dem_safety_6", "corner_extreme")
 

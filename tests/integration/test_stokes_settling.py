@@ -15,7 +15,8 @@ OVERRIDES = ["run.end_time_s=0.02", "run.write_interval_s=0.002",
 
 @pytest.fixture(scope="module")
 def runs(built, tmp_path_factory):
-    from scour import case as case_mod, run as run_mod
+    from scour import case as case_mod
+    from scour.launch import run as run_mod
     out = {}
     for K in (1, 2):
         c = case_mod.load(built / "cases" / "stokes_settling", OVERRIDES + [f"run.fluid_ranks={K}"])

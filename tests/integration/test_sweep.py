@@ -118,11 +118,11 @@ def test_killed_sweep_restarts_only_unfinished_runs(built, tmp_path):
 
 
 def test_failed_run_records_its_error_and_the_sweep_goes_on(built, tmp_path, capsys):
-    from scour import sweep
-    from postproc import study as study_pp
+    from scour.study import spec, sweep
+    from scour.study import aggregate as study_pp
     study = tmp_path / "study.toml"
     study.write_text(STUDY.format(end=0.1))
-    st = sweep.load_study(study)
+    st = spec.load_study(study)
     # a value only the run's own loader sees (the sweep checked the others): the child
     # refuses it, as a run that crashes would fail
     st.runs[0].overrides.append("grains.diameter_m=-0.001")

@@ -2,8 +2,8 @@
 import csv
 import json
 
-from scour import bench_pareto as bp
-from scour import bench_settling as bs
+from scour.bench import pareto as bp
+from scour.bench import settling as bs
 
 
 def row(solver, setting, wall, err, gap=None, **kw):

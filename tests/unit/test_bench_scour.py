@@ -5,7 +5,7 @@ import csv
 import numpy as np
 import pytest
 
-from scour import bench_scour as b
+from scour.bench import scour_case as b
 
 D50 = 1.8e-3
 NEAR = np.zeros((4, 5), bool)

@@ -92,10 +92,15 @@ def test_resolved_case_roundtrip(tmp_path):
 
 def test_history_options_need_the_history_correction():
     bed = ROOT / "cases" / "resting_bed"
-    for opt in ("coupling.history_advection=sampled", "coupling.history_force=Basset"):
-        with pytest.raises(case_mod.CaseError) as e:
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.history_force=MeiAdrian", name=bed)
+    assert "undisturbed_correction = 'history'" in str(e.value), str(e.value)
+    # pruned options (no case used them) are refused by name
+    for opt, what in (("coupling.history_advection=sampled", "unknown key"),
+                      ("coupling.history_force=Basset", "is not allowed"),
+                      ("coupling.wall_lubrication_model=asymptote", "is not allowed")):
+        with pytest.raises(case_mod.CaseError, match=what):
             load(opt, name=bed)
-        assert "undisturbed_correction = 'history'" in str(e.value), str(e.value)
     with pytest.raises(case_mod.CaseError) as e:
         load("coupling.wall_lubrication_model=Stokes")
     assert "coupling.wall_lubrication_model" in str(e.value) and "Brenner" in str(e.value)

@@ -4,8 +4,10 @@ import math
 import pytest
 
 from scour import case as case_mod
-from scour import drag_laws, guards, lag_stability
-from scour import run as run_mod
+from scour.case import drag_laws
+from scour.case import guards
+from scour.case import lag_stability
+from scour.launch import failures
 from conftest import ROOT
 
 RESTING = ROOT / "cases" / "resting_bed"
@@ -85,12 +87,12 @@ def test_launcher_names_yade_blowup_and_checkpoint(tmp_path):
     out = ("[yade] ERROR BLOW-UP: grain 17 moves at 3e4 m/s at (0.1, 0.02, 0.003) m at DEM "
            "step 1210 (coupled time 0.605 s), above the limit 20 m/s; last good checkpoint: "
            "yade/checkpoints/1.yade.gz\nMPI_ABORT was invoked on rank 0\n")
-    msg = run_mod._explain_failure(1, out, tmp_path, False)
+    msg = failures.explain_failure(1, out, tmp_path, False)
     assert "grain 17" in msg and "DEM step 1210" in msg and "yade/checkpoints/1.yade.gz" in msg
     # the uncompressed scenes written since, newest first, and not one still being written
     (ck / "1.5.yade").write_text("x")
     (ck / ".2.tmp.yade").write_text("x")
-    msg = run_mod._explain_failure(1, out, tmp_path, False)
+    msg = failures.explain_failure(1, out, tmp_path, False)
     assert "last good checkpoint: yade/checkpoints/1.5.yade" in msg
 
 
@@ -98,7 +100,7 @@ def test_launcher_names_solver_blowup(tmp_path):
     (tmp_path / "log.scourFoam.1").write_text(
         "--> FOAM FATAL ERROR:\nscourFoam blow-up: non-finite U in cell 42 at (0.1 0.02 0.003)"
         " m, time 0.35 s, time step 70\n")
-    msg = run_mod._explain_failure(1, "", tmp_path, False)
+    msg = failures.explain_failure(1, "", tmp_path, False)
     assert "non-finite U in cell 42" in msg and "time 0.35 s" in msg
     assert "no checkpoint was written" in msg
 

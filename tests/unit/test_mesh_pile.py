@@ -1,4 +1,5 @@
-"""Pile mesh (scour/mesh_pile.py) and channel inflow profile (scour/inflow_profile.py).
+"""Pile mesh (scour/case/pile_mesh.py, scour/foam/block_mesh.py) and channel inflow profile
+(scour/foam/inflow_profile.py).
 
 Fast checks of the formulas and the refusals, then one small real mesh through
 blockMesh + checkMesh (+ the inflow written on its inlet, read back by OpenFOAM).
@@ -10,8 +11,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from scour import mesh_pile as mp
-from scour import inflow_profile as ip
+from scour.case import pile_mesh as mp
+from scour.foam import block_mesh
+from scour.foam import inflow_profile as ip
 
 D, H, V = 0.536, 0.54, 0.326
 
@@ -71,14 +73,14 @@ def test_grading_arithmetic():
 
 
 def test_dict_structure():
-    d = mp.block_mesh_dict(small_mesh())
+    d = block_mesh.block_mesh_dict(small_mesh())
     assert len(d["vertices"]) == 40 and len(d["blocks"]) == 12 and len(d["edges"]) == 8
     names = d["boundary"][0::2]
     assert names == list(mp.PATCH_NAMES)
     types = {n: b["type"] for n, b in zip(names, d["boundary"][1::2])}
     assert types == {"inlet": "patch", "outlet": "patch", "sides": "symmetry", "bed": "wall",
                      "top": "symmetry", "pile": "wall"}
-    text = mp.render_block_mesh_dict(small_mesh(sides_type="patch"))
+    text = block_mesh.render_block_mesh_dict(small_mesh(sides_type="patch"))
     assert "FoamFile" in text and "arc 16 17" in text
     assert re.search(r"sides\s*\{\s*type patch;", text)
 
@@ -194,7 +196,7 @@ boundaryField
 
 
 def _foam(cmd, case):
-    from scour.run import foam_env
+    from scour.launch.environment import foam_env
     r = subprocess.run(["bash", "-c", cmd], cwd=case, env=foam_env(), capture_output=True,
                        text=True, timeout=60)
     assert r.returncode == 0, f"{cmd} failed:\n{r.stdout[-3000:]}\n{r.stderr[-2000:]}"
@@ -204,7 +206,7 @@ def _foam(cmd, case):
 def test_blockmesh_checkmesh_and_inlet_profile(tmp_path):
     pm = small_mesh()
     case = tmp_path / "pile"
-    path = mp.write_block_mesh_dict(pm, case)
+    path = block_mesh.write_block_mesh_dict(pm, case)
     assert path == case / "system" / "blockMeshDict"
     for name, body in _SYSTEM.items():
         (case / "system" / name).write_text(

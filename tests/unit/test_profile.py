@@ -4,7 +4,7 @@ import json
 import pytest
 
 from scour import case as case_mod
-from scour import profile
+from scour.bench import timings as profile
 from conftest import ROOT
 
 

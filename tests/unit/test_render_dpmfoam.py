@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
-from scour import bench_settling, render_dpmfoam, validate_settling
+from scour.bench import settling as bench_settling
+from scour.foam import render_dpmfoam
+from scour.validate import settling as validate_settling
 from scour import case as case_mod
 from conftest import ROOT
 
@@ -106,7 +108,7 @@ def test_dpmfoam_runs_ten_steps(tmp_path):
     env_file = ROOT / "build" / "foam_env.sh"
     if not (Path(bench_settling.DPMFOAM).exists() and env_file.exists()):
         pytest.skip("DPMFoam or build/foam_env.sh missing")
-    from scour import run as run_mod
+    from scour.launch import environment as run_mod
     c = e4()
     info = render_dpmfoam.write_case(c, tmp_path, end_time_s=10 * c.coupling.dt_fluid_s,
                                      write_interval_s=5 * c.coupling.dt_fluid_s)

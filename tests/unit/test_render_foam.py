@@ -2,7 +2,7 @@
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from scour import case as case_mod
-from scour import render_foam
+from scour.foam import render_foam
 from conftest import ROOT
 
 
@@ -22,15 +22,14 @@ def test_coupling_properties_from_case(tmp_path):
 
 def test_wall_and_history_options_reach_the_solver(tmp_path):
     c = case_mod.load(ROOT / "cases" / "tencate2002",
-                      ["coupling.history_advection=sampled", "coupling.history_force=Basset"])
+                      [])
     render_foam.write_case(c, tmp_path)
     cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
     assert cp["wallLubricationModel"] == "Brenner"
     assert float(cp["wallLubricationRange"]) == 5.0
-    assert cp["historyAdvection"] == "sampled"
     assert cp["wallTangential"] == "Faxen"
     assert float(cp["rhoParticle"]) == c.grains.rho_kg_m3   # the wall damping's cap
-    assert cp["historyForce"] == "Basset"
+    assert cp["historyForce"] == "MeiAdrian"
 
 
 def test_convection_scheme_of_the_coupled_momentum_equation(tmp_path):

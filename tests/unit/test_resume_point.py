@@ -1,6 +1,6 @@
 """Which fluid times a killed run may resume from (scour/run.py)."""
-from scour import checkpoint_files
-from scour import run as run_mod
+from scour.core import checkpoint_files
+from scour.launch import resume as run_mod
 
 
 def _time_dir(base, name, fields=("U", "p", "phi"), marker=True):

@@ -3,7 +3,7 @@ import pytest
 
 from conftest import ROOT
 from scour import case as case_mod
-from scour import sediment
+from scour.case import sediment
 
 DEMO = ROOT / "cases" / "scour-demo"
 

@@ -3,7 +3,7 @@ silent NaN, a timeout is a hang, a named blow-up is detected, speeds above the
 physical bound without a guard stop are unbounded (no MPI, fake run directories)."""
 import json
 
-from scour import bench_stability as bs
+from scour.bench import stability as bs
 
 
 def _base():

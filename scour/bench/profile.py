@@ -14,14 +14,12 @@ exchange on a DEM-bound run, x / (x + X t_step).
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
-from . import case as case_mod
-from . import profile
+from scour import case as case_mod
+from . import timings as profile
 
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def _overrides(args) -> list:
@@ -36,8 +34,8 @@ def run_profile(target: str, overrides=(), out=None) -> dict:
     if p.is_dir() and (p / "case.json").exists():
         run_dir = p
     else:
-        from .cli import resolve_case
-        from . import run
+        from scour.core.paths import resolve_case
+        from scour.launch import run
         c = case_mod.load(resolve_case(target), list(overrides))
         run_dir = Path(out or f"runs/profile-{c.name}")
         print(f"[bench] profile: running {c.name} for {c.run.end_time_s:g} s -> {run_dir}",
@@ -77,7 +75,7 @@ def sweep_case(n_grains: int, fluid_ranks: int = 1, extra=()) -> case_mod.Case:
 
 
 def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=(), reuse=False) -> list:
-    from . import run
+    from scour.launch import run
     rows = []
     for n in counts:
         c = sweep_case(n, fluid_ranks, extra)
@@ -136,7 +134,7 @@ def exchange_table(rows) -> str:
 
 
 def command(args) -> int:
-    from .atomic import write_json, write_text
+    from scour.core.atomic import write_json, write_text
     if args.what == "profile":
         if not args.target:
             raise case_mod.CaseError("scour bench profile needs RUN_OR_CASE")

@@ -14,14 +14,15 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from postproc import readers, settling
+from postproc import readers
+from postproc import settling
 
-from . import case as case_mod
-from . import run as run_mod
-from . import tables
-from .atomic import write_json, write_text
+from scour import case as case_mod
+from scour.launch import run as run_mod
+from scour.core import tables
+from scour.core.atomic import write_json, write_text
+from scour.core.paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
 CASE_DIR = ROOT / "cases" / "tencate2002"
 CASES = ("E1", "E2", "E3", "E4")
 

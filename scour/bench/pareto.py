@@ -34,9 +34,9 @@ import math
 import time
 from pathlib import Path
 
-from . import bench_settling as bs
-from . import tables
-from .atomic import write_json, write_text
+from . import settling as bs
+from scour.core import tables
+from scour.core.atomic import write_json, write_text
 
 CASES = ("E4", "E1")
 CSV_COLUMNS = ["solver", "case", "cells", "dt_s", "coupling_interval", "void_fraction",

@@ -50,11 +50,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import bench_pareto, tables
-from . import case as case_mod
-from .atomic import write_json, write_text
+from . import pareto as bench_pareto
+from scour.core import tables
+from scour import case as case_mod
+from scour.core.atomic import write_json, write_text
+from scour.core.paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_CASE = "scour-demo"
 DEFAULT_END_S = 2.5
 COARSE_MESH = ["pile.n_perimeter=24", "pile.n_radial=4", "pile.nz=12", "pile.n_upstream=6",
@@ -317,7 +318,7 @@ def check_settings(case: str, end_s: float) -> None:
     """Every setting's case through the case loader's refusals (scour/case.py) before
     anything is launched: a bad case name, end time or override is refused at once,
     naming the setting, instead of failing run after run."""
-    from .cli import resolve_case
+    from scour.core.paths import resolve_case
     path = resolve_case(case)
     for label, overrides, _ in SETTINGS:
         try:

@@ -7,12 +7,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PyFoam.Basics.DataStructures import DictProxy, Field, Vector
+from PyFoam.Basics.DataStructures import DictProxy, Vector
 from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
 
-from .atomic import write_text
-from .case import Case
-from . import mesh_pile, render_fields
+from scour.core.atomic import write_text
+from scour.case import Case
+from . import block_mesh
+from . import render_fields
 
 
 def _dict(entries: dict) -> DictProxy:
@@ -128,7 +129,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
     if pm is None:
         _write_box_mesh(case, fluid_dir)
     else:
-        mesh_pile.write_block_mesh_dict(pm, fluid_dir)
+        block_mesh.write_block_mesh_dict(pm, fluid_dir)
 
     linear = "Gauss linear"
     _write(fluid_dir / "system/fvSchemes", {
@@ -200,7 +201,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "undisturbedCorrection": c.undisturbed_correction,
         "historyLength": c.history_length,
         "historyForce": c.history_force,
-        "historyAdvection": c.history_advection,
+        "historyAdvection": "none",     # pruned option; this solver build still reads the key
         "wallLubricationRange": repr(c.wall_lubrication_range),
         "wallLubricationModel": c.wall_lubrication_model,
         "wallTangential": c.wall_tangential,

@@ -1,6 +1,6 @@
 """`scour validate rigid-pile`: Roulund et al. (2005) rigid-bed pile flow on a mesh series.
 
-Each level is cases/rigid-pile with the O-grid of scour.mesh_pile.roulund_preset(level)
+Each level is cases/rigid-pile with the O-grid of scour.case.pile_mesh.roulund_preset(level)
 and the time step cut to the level's Courant limit. Per level, under OUT/<level>/:
     run/            the fluid-only run (no YADE)
     profiles.csv/png, bed_shear.csv/png, metrics.json   (postproc.pile_flow)
@@ -12,13 +12,13 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from . import case as case_mod
-from . import mesh_pile
-from . import run as run_mod
-from . import tables
-from .atomic import write_json, write_text
+from scour import case as case_mod
+from scour.case import pile_mesh as mesh_pile
+from scour.launch import run as run_mod
+from scour.core import tables
+from scour.core.atomic import write_json, write_text
+from scour.core.paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
 CASE_DIR = ROOT / "cases" / "rigid-pile"
 LEVELS = ("xcoarse", "coarse", "medium", "fine")
 DEFAULT_LEVELS = ("xcoarse", "coarse", "medium")

@@ -95,7 +95,7 @@ def analyse(run_dir) -> dict:
     run_dir = Path(run_dir)
     if not (run_dir / "case.json").exists():
         raise ProfileError(f"{run_dir} is not a run directory (no case.json)")
-    from . import case as case_mod
+    from scour import case as case_mod
     case = case_mod.load(run_dir / "case.json")
     fl = parse_fluid_log(_fluid_log(run_dir))
     ex, steps = fl["exchanges"], fl["steps"]
@@ -220,7 +220,7 @@ def table(p: dict) -> str:
 
 
 def write(p: dict, run_dir) -> Path:
-    from .atomic import write_json
+    from scour.core.atomic import write_json
     path = Path(run_dir) / "profile.json"
     write_json(path, p)
     return path

@@ -40,10 +40,11 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import case as case_mod
-from . import guards
+from scour import case as case_mod
+from scour.case import guards
+from scour.core.errors import RunError
+from scour.core.paths import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_CASE = "settling_cloud"
 # The default base: small enough for seconds per run (d/dx = 0.5, 288 cells).
 BASE_SET = ["grains.diameter_m=5e-4", "domain.max_m=[0.006,0.006,0.008]",
@@ -132,7 +133,7 @@ class Base:
 
 
 def load_base(case_name: str | None, quick: bool) -> Base:
-    from .cli import resolve_case
+    from scour.core.paths import resolve_case
     path = resolve_case(case_name or DEFAULT_CASE)
     over = (BASE_SET if case_name in (None, DEFAULT_CASE) else [])
     over = over + [f"run.end_time_s={END_TIME_S[quick]}"]
@@ -196,7 +197,7 @@ def run_point(base: Base, pt: dict, out: Path, timeout_s: float = WALL_TIMEOUT_S
 
 
 def _child(spec_path: str) -> int:
-    from . import run
+    from scour.launch import run
     spec = json.loads(Path(spec_path).read_text())
     try:
         c = case_mod.load(spec["case"], spec["set"])
@@ -205,7 +206,7 @@ def _child(spec_path: str) -> int:
         return 2
     try:
         run.launch(c, Path(spec["run_dir"]), echo=False)
-    except run.RunError as e:
+    except RunError as e:
         print(f"RUNERROR: {e}", flush=True)
         return 1
     return 0
@@ -361,7 +362,7 @@ COLS = ["id", "axis", "dt_fluid_s", "dem_steps_per_exchange", "dt_dem_s", "conta
 def sweep(base: Base, pts: list, out: Path, echo=True, reuse=False) -> list:
     """Run (or with reuse, re-classify the finished runs in out) every point; the CSV
     is rewritten after each."""
-    from .tables import write_csv
+    from scour.core.tables import write_csv
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for i, pt in enumerate(pts):

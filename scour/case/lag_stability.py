@@ -30,6 +30,7 @@ import math
 from dataclasses import dataclass
 
 from . import drag_laws
+from .cell_volumes import kernel_volume_m3, smallest_cell_volume_m3
 
 BED_EPS = 0.40   # random packing of a deposited sand bed (solid fraction about 0.6)
 
@@ -45,7 +46,6 @@ def scene_fluid_fraction(case) -> tuple:
     elif s.kind == "sand_bed":
         eps, what = BED_EPS, "deposited sand bed"
     else:
-        from .guards import kernel_volume_m3, smallest_cell_volume_m3
         Vc, _ = smallest_cell_volume_m3(case)
         if c.void_fraction == "kernel":
             V, what = kernel_volume_m3(case, Vc)[1], "lone grain in its kernel"

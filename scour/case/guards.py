@@ -21,8 +21,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from scour.core.errors import CaseError
+
 from . import lag_stability
-from .case import CaseError
+from .cell_volumes import kernel_volume_m3, smallest_cell_volume_m3
 
 
 @dataclass(frozen=True)
@@ -83,27 +85,6 @@ def _cfl(case) -> list:
                     f"{co:.3g} (velocity scale {u:.3g} m/s, cell {dx:.3g} m), "
                     f"above run.cfl_max = {case.run.cfl_max} (PISO); allowed range "
                     f"(0, {case.run.cfl_max * dx / u:.4g}] s")]
-
-
-def smallest_cell_volume_m3(case) -> tuple:
-    """(volume m^3, where) of the smallest cell grains can sit in."""
-    pm = case.pile_mesh()
-    if pm is None:
-        dx = case.domain.cell_size_m
-        return dx[0] * dx[1] * dx[2], "uniform box cell"
-    from .mesh_pile import first_cell_heights
-    h = first_cell_heights(pm)
-    return (h["pile_min_m"] * h["pile_perimeter_m"] * h["bed_m"],
-            "first ring cell at the pile, bed layer")
-
-
-def kernel_volume_m3(case, cell_volume_m3: float) -> tuple:
-    """(sigma m, (2 pi)^1.5 sigma^3 m^3) of the Gaussian kernel in a cell of this
-    volume: the larger of the cell rule and the diameter rule."""
-    c = case.coupling
-    sigma = max(c.kernel_sigma_over_cell * cell_volume_m3 ** (1 / 3),
-                c.kernel_sigma_over_diameter * case.grains.diameter_m)
-    return sigma, (2 * math.pi) ** 1.5 * sigma ** 3
 
 
 def _cell_grain(case) -> list:

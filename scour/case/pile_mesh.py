@@ -1,8 +1,8 @@
-r"""blockMeshDict of a circular pile standing on the bed of a rectangular channel.
+r"""The O-grid mesh of a circular pile standing on the bed of a rectangular channel.
 
-One job: from plain SI arguments (:class:`PileMesh`) write ``system/blockMeshDict``
-(through PyFoam's FoamFileGenerator, like scour/render_foam.py), and say how many
-cells it has and how fine it is next to the walls.
+One job: from plain SI arguments (:class:`PileMesh`) check the mesh, lay out its
+blocks (``topology``), and say how many cells it has and how fine it is next to
+the walls. scour/foam/block_mesh.py writes it as ``system/blockMeshDict``.
 
 Coordinates: x streamwise (inlet at x = 0, outlet at x = L), y spanwise (side walls
 at y = 0 and y = W), z up (bed at z = 0, rigid lid at z = H). The pile axis is the
@@ -51,17 +51,15 @@ Patches: ``inlet`` (x = 0), ``outlet`` (x = L), ``sides`` (y = 0 and y = W, type
 by default), ``pile`` (the cylinder, wall). ``sides_type`` / ``top_type`` =
 ``"patch"`` lets the caller put a slip condition there instead.
 
-The geometry, validation and counting are stdlib only (like scour/case.py); PyFoam
-is imported only by the writer.
+Stdlib only, like the rest of scour/case/ (YADE imports the case).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
-from pathlib import Path
+from dataclasses import dataclass
 from typing import Optional
 
-from .case import CaseError
+from scour.core.errors import CaseError
 
 #: The O-grid square must keep at least this gap (times D) to every channel boundary.
 MIN_GAP_OVER_D = 0.25
@@ -404,79 +402,6 @@ def topology(pm: PileMesh) -> dict:
              "top": pm.top_type, "pile": "wall"}
     patches = [(name, types[name], faces[name]) for name in PATCH_NAMES]
     return {"vertices": verts, "blocks": blocks, "arcs": arcs, "patches": patches}
-
-
-# ---- the dictionary and its writer ---------------------------------------------------
-def _num(v: float) -> str:
-    v = float(v)
-    return repr(0.0 if v == 0.0 else v)      # no '-0.0'; repr keeps all digits
-
-
-def _vec_text(p) -> str:
-    return "(" + " ".join(_num(c) for c in p) + ")"
-
-
-def block_mesh_dict(pm: PileMesh) -> dict:
-    """The blockMeshDict as a Python dict for PyFoam's FoamFileGenerator.
-
-    Token sequences that blockMesh reads as one list entry (a vertex, a ``hex``
-    block, an ``arc`` edge, a face) are strings with full float precision
-    (FoamFileGenerator would print numbers in lists with %g, six digits).
-    """
-    check(pm)
-    t = topology(pm)
-    blocks = [f"hex ({' '.join(map(str, v))}) ({n[0]} {n[1]} {n[2]}) "
-              f"simpleGrading ({_num(g[0])} {_num(g[1])} {_num(g[2])})"
-              for v, n, g in t["blocks"]]
-    edges = [f"arc {s} {e} {_vec_text(p)}" for s, e, p in t["arcs"]]
-    boundary = []
-    for name, kind, faces in t["patches"]:
-        boundary.append(name)
-        boundary.append({"type": kind,
-                         "faces": ["(" + " ".join(map(str, f)) + ")" for f in faces]})
-    return {
-        "convertToMeters": 1,
-        "vertices": [_vec_text(p) for p in t["vertices"]],
-        "blocks": blocks,
-        "edges": edges,
-        "boundary": boundary,
-        "mergePatchPairs": [],
-    }
-
-
-def _proxy(value):
-    """dicts -> DictProxy (keeps the order), recursively, also inside lists."""
-    from PyFoam.Basics.DataStructures import DictProxy
-    if isinstance(value, dict):
-        d = DictProxy()
-        for k, v in value.items():
-            d[k] = _proxy(v)
-        return d
-    if isinstance(value, list):
-        return [_proxy(v) for v in value]
-    return value
-
-
-def render_block_mesh_dict(pm: PileMesh) -> str:
-    """The text of system/blockMeshDict."""
-    from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
-    header = {"version": "2.0", "format": "ascii", "class": "dictionary",
-              "location": '"system"', "object": "blockMeshDict"}
-    summary = ", ".join(f"{f.name}={getattr(pm, f.name)!r}" for f in fields(pm))
-    # longListThreshold=None: no element counts in front of the lists.
-    text = str(FoamFileGenerator(_proxy(block_mesh_dict(pm)), header=header,
-                                 longListThreshold=None))
-    return (f"// Written by scour.mesh_pile; do not edit.\n// PileMesh({summary})\n"
-            f"// {cell_count(pm)} cells\n" + text)
-
-
-def write_block_mesh_dict(pm: PileMesh, case_dir) -> Path:
-    """Write <case_dir>/system/blockMeshDict; returns its path."""
-    from .atomic import write_text
-    path = Path(case_dir) / "system" / "blockMeshDict"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_text(path, render_block_mesh_dict(pm))
-    return path
 
 
 # ---- suggested meshes ----------------------------------------------------------------

@@ -39,12 +39,13 @@ import numpy as np
 
 from postproc import settling
 
-from . import case as case_mod
-from . import render_dpmfoam
-from . import run as run_mod
-from . import tables
-from . import validate_settling
-from .atomic import write_json, write_text
+from scour import case as case_mod
+from scour.foam import render_dpmfoam
+from scour.core.errors import RunError
+from scour.launch.environment import foam_env
+from scour.core import tables
+from scour.validate import settling as validate_settling
+from scour.core.atomic import write_json, write_text
 
 DPMFOAM = "/usr/bin/DPMFoam"
 CSV_COLUMNS = ["solver", "case", "cells", "dt_s", "coupling_interval", "wall_s",
@@ -235,7 +236,7 @@ def run_dpmfoam(name: str, s: Setting, out: Path, extra=()) -> tuple:
     out = Path(out)
     if out.exists():
         shutil.rmtree(out)
-    env = run_mod.foam_env()
+    env = foam_env()
     cpu0 = _cpu_children()
     t0 = time.time()
     info = render_dpmfoam.write_case(c, out)
@@ -244,7 +245,7 @@ def run_dpmfoam(name: str, s: Setting, out: Path, extra=()) -> tuple:
             rc = subprocess.run([tool, "-case", str(out)], stdout=fh,
                                 stderr=subprocess.STDOUT, env=env).returncode
         if rc != 0:
-            raise run_mod.RunError(f"{tool} failed (exit {rc}); see {out}/log.{Path(tool).name}")
+            raise RunError(f"{tool} failed (exit {rc}); see {out}/log.{Path(tool).name}")
     wall = time.time() - t0
     cpu = _cpu_children() - cpu0
     raw = dpmfoam_trajectory(out, info["start_m"])
@@ -281,7 +282,7 @@ def run_row(name: str, s: Setting, out: Path, extra=()) -> tuple:
     print(f"[bench] {name} {s.solver} {s.label} ({s.note}) ...", flush=True)
     try:
         m, traj = run_setting(name, s, out, extra)
-    except (run_mod.RunError, case_mod.CaseError, OSError) as e:
+    except (RunError, case_mod.CaseError, OSError) as e:
         print(f"[bench] {name} {s.solver} {s.label} FAILED: {e}", flush=True)
         return ({"solver": s.solver, "case": name, "setting": s.label, "mesh": _mesh(s.cells),
                  "cells": math.prod(s.cells), "dt_s": s.dt_s, "note": s.note,

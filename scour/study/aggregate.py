@@ -1,4 +1,4 @@
-"""Aggregation of a parameter study (scour/sweep.py): results.csv, plots, bed profiles.
+"""Aggregation of a parameter study (scour/study/sweep.py): results.csv, plots, bed profiles.
 
 OUT/results.csv, one row per run (SI units):
     run_id, status, <each varied case key>, d50_m, pile_diameter_m, velocity_m_s,
@@ -34,11 +34,12 @@ from pathlib import Path
 
 import numpy as np
 
-from scour import sediment
-from scour import tables
-from scour.atomic import write_text
+from postproc import bed, equilibrium
+from scour.case import sediment
+from scour.core import tables
+from scour.core.atomic import write_text
 
-from . import bed, equilibrium
+from .layout import run_dir
 
 G_M_S2 = 9.81
 DERIVED = ("d50_m", "pile_diameter_m", "velocity_m_s", "water_depth_m", "shields",
@@ -115,7 +116,6 @@ def run_outputs(run_dir) -> dict:
 
 
 def results_rows(study, out) -> list:
-    from scour.sweep import run_dir
     rows = []
     for spec in study.runs:
         rdir = run_dir(out, spec)
@@ -159,7 +159,7 @@ def equilibrium_S_over_D(row: dict, refs=equilibrium.KNOWN) -> dict:
 
 # ==== plots ==========================================================================
 def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
-    from .bed import _plt, _save_fig
+    from postproc.bed import _plt, _save_fig
     plt = _plt()
     fig, ax = plt.subplots(figsize=(11.5, 5))
     groups = {}
@@ -232,7 +232,6 @@ def final_bed_on(run_dir, grid: bed.Grid) -> tuple:
 def export_profiles(study, out, rows: list) -> tuple:
     """bed_profiles.csv (long format) and bed_profiles.vtm of the finished runs."""
     import pyvista as pv
-    from scour.sweep import run_dir
     out = Path(out)
     done = [(s, r) for s, r in zip(study.runs, rows) if r["status"] == "finished"]
     keys = study.keys

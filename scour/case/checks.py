@@ -1,0 +1,150 @@
+"""The cross-parameter checks of a case, all made before launch, in one place.
+
+Each refusal names the parameters, their values and what is allowed. The stability
+limits (time steps, Courant, cell/grain volume) are in guards.py; the pile mesh's own
+fit checks in pile_mesh.py. YADE's side (yade_scripts/sand_bed.py) asks these same
+checks, so there is one rule set per input.
+"""
+from __future__ import annotations
+
+from scour.core.errors import CaseError
+
+from . import guards
+
+
+def check(case) -> None:
+    """Every cross-parameter check of a case, before anything is launched."""
+    if case.fluid_only:
+        _check_fluid_only(case)
+        return
+    c, g = case.coupling, case.grains
+    # First: a unit slip in the fluid shows here before it upsets the time steps.
+    exp_re = case.scene.expected_Re
+    if exp_re > 0 and not (0.5 < case.settling_Re / exp_re < 2.0):
+        raise CaseError(
+            f"the derived settling Re = {case.settling_Re:.4g} (rho_f u_T d / mu with "
+            f"fluid.mu_Pa_s = {case.fluid.mu_Pa_s:g} Pa s) disagrees with "
+            f"scene.expected_Re = {exp_re:g}: check the viscosity unit (mPa s vs Pa s) "
+            f"and the densities; allowed: within a factor 2")
+    if case.scene.kind == "sand_bed":   # geometry and grain size before the steps
+        check_sand_bed(case)
+    elif case.scene.sleep_move_d50 > 0:
+        raise CaseError(f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} puts resting "
+                        f"grains of a sand bed to sleep, but scene.kind = "
+                        f"'{case.scene.kind}': allowed 0 here")
+    if case.scene.frozen_exclusion_radius_m > 0 and case.scene.frozen_depth_m <= 0:
+        raise CaseError(f"scene.frozen_exclusion_radius_m = "
+                        f"{case.scene.frozen_exclusion_radius_m:g} m keeps grains near the "
+                        f"pile from freezing, but scene.frozen_depth_m = 0 freezes none: "
+                        f"set scene.frozen_depth_m or frozen_exclusion_radius_m = 0")
+    if case.scene.sleep_wake_force > 0 and case.scene.sleep_move_d50 <= 0:
+        raise CaseError(f"scene.sleep_wake_force = {case.scene.sleep_wake_force:g} wakes "
+                        f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "
+                        f"set scene.sleep_move_d50 in (0, 0.1] or sleep_wake_force = 0")
+    guards.enforce(case, ("dem_step", "relaxation_time"))
+    _check_channel(case)
+    guards.enforce(case, ("cfl", "cell_grain"))
+    if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
+        raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
+    if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
+        raise CaseError(f"coupling.undisturbed_correction = {c.undisturbed_correction!r} "
+                        f"needs coupling.velocity_sampling = 'kernel'")
+    if c.history_force != "none" and c.undisturbed_correction != "history":
+        raise CaseError(f"coupling.history_force = {c.history_force!r} needs "
+                        f"coupling.undisturbed_correction = 'history' (the undisturbed slip)")
+    if c.wall_tangential != "none" and c.wall_lubrication_range <= 0:
+        raise CaseError(f"coupling.wall_tangential = {c.wall_tangential!r} acts within "
+                        f"coupling.wall_lubrication_range, which is 0 (off): give it a "
+                        f"range in diameters, e.g. 5")
+    if c.terminate_signal == "ten" and case.n_grains == 10:
+        raise CaseError("exactly 10 coupled grains reads as 'terminate' in YADE 2023.02a's "
+                        "killMPI() protocol: use coupling.terminate_signal = 'negative' or "
+                        "another grain count")
+    if case.scene.kind in ("single_sphere", "leaving_grain"):
+        if not case.domain.contains(case.scene.centre_m, 0.5 * g.diameter_m * 0.999) \
+                and case.scene.kind == "single_sphere":
+            raise CaseError(f"scene.centre_m = {case.scene.centre_m} puts the sphere outside "
+                            f"the fluid box {case.domain.min_m}..{case.domain.max_m}")
+    _check_write_interval(case)
+
+
+def check_sand_bed(case) -> None:
+    """A sand bed that can be deposited and run (YADE's sand_bed.py asks here too)."""
+    s, g, d = case.scene, case.grains, case.domain
+    if d.kind != "pile_channel":
+        raise CaseError("scene.kind = 'sand_bed' needs domain.kind = 'pile_channel'")
+    if not g.rho_kg_m3 > case.fluid.rho_kg_m3:
+        raise CaseError(f"grains.rho_kg_m3 = {g.rho_kg_m3:g} kg/m3 is not above "
+                        f"fluid.rho_kg_m3 = {case.fluid.rho_kg_m3:g} kg/m3: such grains "
+                        f"float, no bed can be deposited (allowed: rho_grains > rho_fluid)")
+    if s.bed_thickness_m < 3 * g.diameter_m * (1 - 1e-9):
+        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m is thinner than "
+                        f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): allowed range "
+                        f"[{3 * g.diameter_m:g}, {d.max_m[2]:g}) m")
+    if s.bed_thickness_m >= 0.8 * d.max_m[2]:
+        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m leaves under "
+                        f"20 % of domain.max_m[2] = {d.max_m[2]:g} m for the water above")
+    x0, x1 = s.bed_x_range_m
+    if not (0.0 <= x0 < x1 <= d.max_m[0]):
+        raise CaseError(f"scene.bed_x_range_m = {s.bed_x_range_m} m must satisfy "
+                        f"0 <= x0 < x1 <= domain.max_m[0] = {d.max_m[0]:g} m")
+    R = 0.5 * case.pile.diameter_m
+    if not (x0 + R + 2 * g.diameter_m <= case.pile.x_m <= x1 - R - 2 * g.diameter_m):
+        raise CaseError(f"pile.x_m = {case.pile.x_m:g} m puts the pile outside the bed "
+                        f"scene.bed_x_range_m = {s.bed_x_range_m} m: allowed range "
+                        f"[{x0 + R + 2 * g.diameter_m:.4g}, {x1 - R - 2 * g.diameter_m:.4g}] m")
+    if not case.pile.diameter_m + 2 * g.diameter_m < d.max_m[1] - d.min_m[1]:
+        W = d.max_m[1] - d.min_m[1]
+        raise CaseError(f"pile.diameter_m = {case.pile.diameter_m:g} m leaves no room for "
+                        f"grains across the channel width domain.max_m[1] = {W:g} m: "
+                        f"allowed below {W - 2 * g.diameter_m:.4g} m (2 d50 of bed beside it)")
+    if not s.frozen_depth_m < s.bed_thickness_m and s.frozen_depth_m != 0:
+        raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m must be below "
+                        f"scene.bed_thickness_m = {s.bed_thickness_m:g} m")
+    if 0 < s.frozen_depth_m < 2 * g.diameter_m:
+        raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m freezes grains within "
+                        f"2 d50 of the surface: allowed 0 or >= {2 * g.diameter_m:g} m")
+    tile = s.bed_tile_m
+    if len(tile) != 2 or (any(tile) and not all(t >= 10 * g.diameter_m for t in tile)):
+        raise CaseError(f"scene.bed_tile_m = {tile} m: two lengths [Lx, Ly], each at least "
+                        f"10 d50 = {10 * g.diameter_m:g} m, or [0, 0] for no tiling")
+    if g.real_d50_m > 0 and g.diameter_m < g.real_d50_m:
+        raise CaseError(f"grains.diameter_m = {g.diameter_m:g} m is smaller than the sand it "
+                        f"stands for (grains.real_d50_m = {g.real_d50_m:g} m): "
+                        f"coarse-graining allows d50 >= real_d50_m")
+    n = case.bed_grain_estimate
+    if n > case.run.max_grains:
+        raise CaseError(f"the bed needs about {n} grains of grains.diameter_m = "
+                        f"{g.diameter_m:g} m, above run.max_grains = {case.run.max_grains}: "
+                        f"coarse-grain (larger grains.diameter_m) or raise run.max_grains")
+
+
+def _check_channel(case) -> None:
+    d = case.domain
+    if d.kind != "pile_channel":
+        if case.flow.mean_velocity_m_s > 0:
+            raise CaseError(f"flow.mean_velocity_m_s = {case.flow.mean_velocity_m_s:g} m/s "
+                            f"needs domain.kind = 'pile_channel' (a box has no inlet)")
+        return
+    if any(v != 0.0 for v in d.min_m):
+        raise CaseError(f"domain.min_m = {d.min_m}: a pile channel starts at [0, 0, 0] "
+                        f"(inlet x = 0, side y = 0, bed z = 0)")
+    if not case.flow.mean_velocity_m_s > 0:
+        raise CaseError("flow.mean_velocity_m_s = 0: a pile channel needs a current, "
+                        "allowed range (0, 100] m/s")
+    case.pile_mesh()   # the mesh's own range and fit checks, with numbers
+
+
+def _check_fluid_only(case) -> None:
+    _check_channel(case)
+    guards.enforce(case, ("cfl",))
+    _check_write_interval(case)
+
+
+
+
+def _check_write_interval(case) -> None:
+    dt = case.coupling.dt_fluid_s
+    if case.run.write_interval_s < dt:
+        raise CaseError(f"run.write_interval_s = {case.run.write_interval_s:g} s is below "
+                        f"coupling.dt_fluid_s = {dt:g} s")

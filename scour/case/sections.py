@@ -1,0 +1,292 @@
+"""The case sections, one dataclass each, every parameter declared once with its unit,
+range and meaning (scour/case/params.py). A case file is TOML with one table per
+section; keys carry their unit in their name (``diameter_m``, ``mu_Pa_s``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from scour.core.errors import CaseError
+
+from .params import Section, si
+
+
+@dataclass(frozen=True)
+class Fluid(Section):
+    rho_kg_m3: float = si("kg/m^3", 1000.0, lo=1.0, hi=2.0e4, doc="fluid density")
+    mu_Pa_s: float = si("Pa s", 1.0e-3, lo=0.0, hi=1.0e3, lo_open=True,
+                        doc="dynamic viscosity (ten Cate oils: 0.058-0.373 Pa s)")
+    turbulence: str = si("", "laminar", choices=("laminar", "kOmegaSST", "WALE"),
+                         doc="turbulence model by name: laminar, k-omega SST (RANS) or "
+                             "WALE (LES)")
+    convection: str = si("", "limitedLinear", choices=("limitedLinear", "linear", "upwind"),
+                         doc="convection scheme of the coupled (volume-averaged) momentum "
+                             "equation: limitedLinear (TVD, bounded), linear (central, "
+                             "no numerical diffusion) or upwind (first order, for checks)")
+
+    @property
+    def nu_m2_s(self) -> float:
+        return self.mu_Pa_s / self.rho_kg_m3
+
+
+@dataclass(frozen=True)
+class Grains(Section):
+    diameter_m: float = si("m", 1.0e-3, lo=0.0, hi=1.0, lo_open=True,
+                           doc="median grain diameter d50")
+    diameter_spread: float = si("1", 0.0, lo=0.0, hi=0.5,
+                                doc="relative half-width of the uniform diameter spread")
+    rho_kg_m3: float = si("kg/m^3", 2500.0, lo=1.0, hi=2.0e4, doc="grain density")
+    contact_time_s: float = si("s", 1.0e-4, lo=0.0, hi=1.0, lo_open=True,
+                               doc="duration of a binary spring-dashpot contact; sets k_n "
+                                   "and c_n together with the restitution (YADE ViscElMat tc)")
+    friction: float = si("1", 0.1, lo=0.0, hi=2.0, doc="Coulomb friction coefficient (paper: 0.1)")
+    restitution: float = si("1", 0.98, lo=0.0, hi=1.0, lo_open=True,
+                            doc="normal restitution coefficient (paper: 0.98)")
+    real_d50_m: float = si("m", 0.0, lo=0.0, hi=1.0,
+                           doc="the sand a coarse-grained bed stands for (0: grains are the "
+                               "sand); diameter_m must not be smaller")
+
+
+@dataclass(frozen=True)
+class Domain(Section):
+    kind: str = si("", "box", choices=("box", "pile_channel"),
+                   doc="a closed box meshed uniformly (cells), or a channel with a pile "
+                       "on its bed, O-grid mesh from [pile] (inlet x = 0, bed z = 0)")
+    min_m: list = si("m", [0.0, 0.0, 0.0], doc="lower corner of the fluid box")
+    max_m: list = si("m", [0.1, 0.1, 0.1], doc="upper corner of the fluid box")
+    cells: list = si("1", [10, 10, 10], lo=1, hi=100000, doc="cells along x, y, z")
+
+    def check(self, section: str) -> None:
+        super().check(section)
+        for k in range(3):
+            if not self.max_m[k] > self.min_m[k]:
+                raise CaseError(f"{section}.max_m[{k}] = {self.max_m[k]} must exceed "
+                                f"{section}.min_m[{k}] = {self.min_m[k]}")
+            if not isinstance(self.cells[k], int):
+                raise CaseError(f"{section}.cells[{k}] = {self.cells[k]!r} must be an integer")
+
+    @property
+    def cell_size_m(self) -> list:
+        return [(self.max_m[k] - self.min_m[k]) / self.cells[k] for k in range(3)]
+
+    @property
+    def n_cells(self) -> int:
+        return self.cells[0] * self.cells[1] * self.cells[2]
+
+    def contains(self, p, margin: float = 0.0) -> bool:
+        return all(self.min_m[k] + margin <= p[k] <= self.max_m[k] - margin for k in range(3))
+
+
+@dataclass(frozen=True)
+class Pile(Section):
+    """The pile and its O-grid (domain.kind = 'pile_channel'); see scour/case/pile_mesh.py."""
+    diameter_m: float = si("m", 0.536, lo=0.0, hi=100.0, lo_open=True, doc="pile diameter D")
+    x_m: float = si("m", 2.144, lo=0.0, hi=1.0e4, lo_open=True,
+                    doc="pile axis: distance from the inlet (the pile sits on y = W/2)")
+    n_perimeter: int = si("1", 48, lo=16, hi=4096,
+                          doc="cells around the pile (a multiple of 4; >= 16 to resolve it)")
+    n_radial: int = si("1", 16, lo=2, hi=10000, doc="cells across the O-grid ring")
+    square_half_width_over_D: float = si("1", 1.0, lo=0.75, hi=10.0,
+                                         doc="O-grid square half-width over D")
+    radial_grading: float = si("1", 8.0, lo=1.0, hi=1000.0,
+                               doc="outer ring cell / cell on the pile")
+    nz: int = si("1", 16, lo=1, hi=10000, doc="cells over the depth")
+    z_grading: float = si("1", 10.0, lo=1.0, hi=1000.0, doc="top cell / bed cell")
+    n_upstream: int = si("1", 14, lo=1, hi=100000, doc="x cells between inlet and O-grid")
+    n_downstream: int = si("1", 24, lo=1, hi=100000, doc="x cells between O-grid and outlet")
+    n_side: int = si("1", 12, lo=1, hi=100000, doc="y cells in each side strip")
+
+
+@dataclass(frozen=True)
+class Flow(Section):
+    """The current driving a channel case (domain.kind = 'pile_channel')."""
+    mean_velocity_m_s: float = si("m/s", 0.0, lo=0.0, hi=100.0,
+                                  doc="depth-averaged inflow velocity V (log-law profile "
+                                      "over a smooth bed, scour/inflow_profile.py)")
+    average_start_s: float = si("s", 0.0, lo=0.0, hi=1.0e5,
+                                doc="time-averaging (UMean, bed shear) starts here")
+    initial_crossflow_m_s: float = si("m/s", 0.0, lo=-10.0, hi=10.0,
+                                      doc="a uniform transverse velocity in the initial "
+                                          "field: breaks the exact symmetry of mesh and "
+                                          "inflow, so the wake can start shedding")
+
+
+SCENES = ("none", "single_sphere", "floor_layer", "leaving_grain", "sand_bed")
+
+
+@dataclass(frozen=True)
+class Scene(Section):
+    kind: str = si("", "single_sphere", choices=SCENES,
+                   doc="what the YADE script builds: nothing (a fluid-only run: no YADE, "
+                       "no coupling), one sphere, a layer of grains on the floor, one "
+                       "grain launched out of the fluid box, or a deposited sand bed "
+                       "around the pile (pile_channel)")
+    centre_m: list = si("m", [0.05, 0.05, 0.05], doc="single_sphere/leaving_grain: start centre")
+    velocity_m_s: list = si("m/s", [0.0, 0.0, 0.0], doc="initial grain velocity")
+    layer_counts: list = si("1", [10, 10, 10], lo=1, hi=10000,
+                            doc="floor_layer: grains along x, y and layers in z")
+    layer_gap_over_d: float = si("1", 0.05, lo=0.0, hi=10.0,
+                                 doc="floor_layer: lateral gap between neighbours, over d")
+    lift_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                       doc="floor_layer: start the lattice this far above the floor "
+                           "(a settling cloud)")
+    settle_time_s: float = si("s", 0.0, lo=0.0, hi=100.0,
+                              doc="DEM-only time to let grains settle before coupling starts")
+    floor: bool = si("", True, doc="a rigid floor at domain.min_m[2] in DEM")
+    bed_thickness_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                doc="sand_bed: initial bed surface above the floor z = 0")
+    bed_x_range_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
+                             doc="sand_bed: the bed's extent along the channel [x0, x1] "
+                                 "(full width)")
+    frozen_depth_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                               doc="sand_bed: grains deeper than this below the bed surface "
+                                   "are frozen: not integrated, no contacts among them, still "
+                                   "seen by the fluid; they wake when the local surface comes "
+                                   "this close (yade_scripts/freezing.py; 0: none frozen)")
+    frozen_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                          doc="sand_bed: no grain within this horizontal "
+                                              "distance of the pile axis is frozen (the "
+                                              "scour hole's slopes fail deeper than "
+                                              "frozen_depth_m)")
+    sleep_move_d50: float = si("1", 0.0, lo=0.0, hi=0.1,
+                               doc="sand_bed: a grain that moved less than this (in d50) over a "
+                                   "check interval (0.05 s), twice running, with nothing moving "
+                                   "more in the 27 cells (2 d50) around it, sleeps: static, no "
+                                   "contacts with other static grains, still seen by the fluid; "
+                                   "it wakes when a grain next to it moves "
+                                   "(yade_scripts/freezing.py; 0: off)")
+    sleep_wake_force: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                 doc="sand_bed: a sleeper also wakes when the fluid's force on "
+                                     "it has changed by more than this times its submerged "
+                                     "weight since it fell asleep (0: off)")
+    sleep_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                         doc="sand_bed: no grain within this horizontal "
+                                             "distance of the pile axis sleeps (the scour "
+                                             "hole stays resolved)")
+    seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
+    bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
+                          doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "
+                              "the bed, cutting the pile out, instead of depositing the whole "
+                              "bed ([0, 0]: whole bed). For beds too large to deposit here; "
+                              "the seams are wall-flat planes every tile")
+    spinup_time_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
+                              doc="sand_bed: coupled time with the grains held fixed, so the "
+                                  "current develops over the bed before it can move grains "
+                                  "(the start from rest kicks the bed otherwise)")
+    expected_Re: float = si("1", 0.0, lo=0.0, hi=1.0e6,
+                            doc="the settling Reynolds number the source states (0: none); "
+                                "a derived Re far from it is refused (unit slips such as "
+                                "viscosity in mPa s)")
+
+
+@dataclass(frozen=True)
+class Coupling(Section):
+    dt_fluid_s: float = si("s", 1.0e-4, lo=0.0, hi=1.0, lo_open=True,
+                           doc="CFD time step = one exchange")
+    dem_steps_per_exchange: int = si("1", 50, lo=1, hi=100000,
+                                     doc="DEM steps per CFD step (>= 50 keeps the exchange cheap)")
+    drag: str = si("", "SchillerNaumann",
+                   choices=("Stokes", "SchillerNaumann", "DiFelice", "ErgunWenYu"),
+                   doc="drag law, by name")
+    drag_treatment: str = si("", "explicit", choices=("explicit", "semiImplicit"),
+                             doc="drag reaction in the fluid: explicit source, or implicit "
+                                 "coefficient plus explicit particle-velocity part")
+    void_fraction: str = si("", "centroid", choices=("centroid", "kernel"),
+                            doc="how grains are mapped to cells: containing cell, or a "
+                                "Gaussian kernel (grains comparable to or larger than cells)")
+    velocity_sampling: str = si("", "cellPoint", choices=("cell", "cellPoint", "kernel"),
+                                doc="fluid velocity seen by a grain")
+    kernel_sigma_over_cell: float = si("1", 1.0, lo=0.1, hi=10.0,
+                                       doc="Gaussian kernel std over the local cell size")
+    kernel_sigma_over_diameter: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                           doc="Gaussian kernel std over the grain diameter "
+                                               "(the larger of the two rules wins)")
+    kernel_reuse_over_sigma: float = si("1", 0.0, lo=0.0, hi=0.5,
+                                        doc="keep a grain's kernel weights while it stays "
+                                            "within this fraction of the kernel std of where "
+                                            "they were made (0: only while it has not moved, "
+                                            "which is exact; the kernel centre errs by at "
+                                            "most this much otherwise)")
+    eps_min: float = si("1", 0.3, lo=0.0, hi=1.0, lo_open=True, hi_open=True,
+                        doc="floor of the fluid fraction")
+    added_mass_coefficient: float = si("1", 0.0, lo=0.0, hi=2.0,
+                                       doc="C_m; 0 switches added mass off")
+    pressure_force: bool = si("", True, doc="return -V grad(p) and the buoyancy")
+    undisturbed_correction: str = si("", "none", choices=("none", "steady", "history"),
+                                     doc="remove the grain's own disturbance from the sampled "
+                                         "velocity (kernel sampling only): its steady "
+                                         "regularised Stokeslet, or the unsteady response to "
+                                         "its force history")
+    history_force: str = si("", "none", choices=("none", "MeiAdrian"),
+                            doc="unsteady history force with Mei & Adrian's (1992) finite-Re "
+                                "kernel; needs undisturbed_correction = 'history'")
+    wall_lubrication_range: float = si("1", 0.0, lo=0.0, hi=10.0,
+                                       doc="lubrication force of a grain closing on a wall "
+                                           "within this many diameters; 0 switches it off")
+    wall_lubrication_model: str = si("", "Brenner", choices=("Brenner",),
+                                     doc="excess normal drag near a wall: 'Brenner' the full "
+                                         "normal-approach factor (Bevan & Prieve 2000 fit), "
+                                         "relative to its value at the range")
+    wall_tangential: str = si("", "none", choices=("none", "Faxen"),
+                              doc="excess drag on the motion along the nearest wall within "
+                                  "the lubrication range: 'Faxen' (Faxen's series, Goldman, "
+                                  "Cox & Brenner's log near contact), relative to its value "
+                                  "at the range; 'none' leaves it to the mesh")
+    history_length: int = si("1", 4000, lo=1, hi=10000000,
+                             doc="exchanges of force history kept per grain ('history')")
+    rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
+    force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
+                             doc="YADE FoamCoupling isGaussianInterp False/True")
+    terminate_signal: str = si("", "negative", choices=("negative", "ten"),
+                               doc="how YADE ends the run: a negative count (ours; any "
+                                   "particle count allowed) or killMPI()'s 10")
+    displacement_flow: bool = si("", True,
+                                 doc="d(eps)/dt in the fluid's continuity equation (the flow "
+                                     "the moving grains displace); off for dense beds whose "
+                                     "cells are only a few grains wide, where eps jumps "
+                                     "as single grains cross cell faces")
+    check_momentum_balance: bool = si("", True,
+                                      doc="log sum(F_particles) + integral(source) each exchange")
+
+    @property
+    def dt_dem_s(self) -> float:
+        # A hair below dt_fluid/N so YADE's truncating (long)(dtF/dtYade) gives N
+        # (protocol spec 3.7).
+        return self.dt_fluid_s / self.dem_steps_per_exchange * (1.0 - 1e-9)
+
+
+@dataclass(frozen=True)
+class Run(Section):
+    end_time_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
+                           doc="simulated time of the coupled run")
+    fluid_ranks: int = si("1", 1, lo=1, hi=4096, doc="OpenFOAM ranks K")
+    yade_threads: int = si("1", 1, lo=1, hi=1024,
+                           doc="OpenMP threads of the YADE process (yade -j): the deposition "
+                               "and the coupled run's DEM")
+    write_interval_s: float = si("s", 0.01, lo=0.0, hi=1.0e5, lo_open=True,
+                                 doc="field and particle-force output interval")
+    progress_interval_s: float = si("s", 5.0, lo=0.1, hi=3600.0,
+                                    doc="wall-clock seconds between progress lines")
+    stall_timeout_s: float = si("s", 300.0, lo=5.0, hi=1.0e6,
+                                doc="kill the job if neither side prints for this long")
+    gravity_m_s2: list = si("m/s^2", [0.0, 0.0, -9.81], doc="gravity (YADE applies the weight)")
+    checkpoints: bool = si("", True, doc="sand_bed: save the DEM state at every fluid write "
+                                          "time, for `scour run --resume`")
+    max_grains: int = si("1", 2000000, lo=1, hi=10 ** 9,
+                         doc="refuse a sand bed needing more grains (a guard against an "
+                             "unintended full-scale run)")
+    cfl_max: float = si("1", 0.5, lo=0.0, hi=1.0, lo_open=True,
+                        doc="largest Courant number the PISO scheme is run at")
+    allow_unstable: bool = si("", False,
+                              doc="expert: the stability refusals (DEM step, CFD step vs "
+                                  "tau_p, Courant, cell/grain volume; scour/guards.py) only "
+                                  "warn; for tests that provoke a blow-up on purpose")
+    blowup_velocity_factor: float = si("1", 20.0, lo=1.0, hi=1.0e6,
+                                       doc="stop the run when a grain or fluid cell is faster "
+                                           "than this times the case's velocity scale "
+                                           "(guards.velocity_limit_m_s)")
+
+
+SECTIONS = {"fluid": Fluid, "grains": Grains, "domain": Domain, "pile": Pile, "flow": Flow,
+            "scene": Scene, "coupling": Coupling, "run": Run}
+

@@ -1,0 +1,2 @@
+"""The bottom layer: errors, atomic writes, paths, process lifeline, checkpoint names,
+tables. Stdlib only (YADE's Python imports it); imports nothing else of the project."""

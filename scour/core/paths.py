@@ -1,0 +1,25 @@
+"""Where the project's parts live, from the checkout's root, and how a case name resolves."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from .errors import CaseError
+
+ROOT = Path(__file__).resolve().parents[2]        # scour/core/paths.py -> the checkout
+BUILD = ROOT / "build"                            # tools/build_foam.sh's output, never committed
+CASES = ROOT / "cases"
+STUDIES = CASES / "studies"
+BED_CACHE = ROOT / "runs" / "beds"
+YADE_SCRIPTS = ROOT / "yade_scripts"
+SYSTEM_PYTHON = "/usr/bin/python3"   # YADE's interpreter, not the pyenv python3
+
+
+def resolve_case(name: str) -> Path:
+    """A case given as a path, or as a name under cases/."""
+    p = Path(name)
+    if p.exists():
+        return p
+    if (CASES / name).exists():
+        return CASES / name
+    raise CaseError(f"case {name!r} not found (neither a path nor cases/{name}); "
+                    f"known: {sorted(q.name for q in CASES.iterdir() if q.is_dir())}")

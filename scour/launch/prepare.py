@@ -1,0 +1,77 @@
+"""A run directory from a case: case.json, the OpenFOAM case and its mesh, the sand bed
+(deposited once per parameter set and cached in runs/beds/), the decomposition."""
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+from scour import case as case_mod
+from scour.core import lifeline
+from scour.core.errors import RunError
+from scour.core.paths import BED_CACHE, BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS
+from scour.foam import render_foam
+
+from .environment import foam_env, run_tool, yadeimport_link
+
+
+def prepare(case: case_mod.Case, run_dir: Path) -> Path:
+    """Write the run directory and mesh the fluid case."""
+    run_dir = Path(run_dir)
+    if run_dir.exists() and any(run_dir.iterdir()):
+        if not (run_dir / "case.json").exists():
+            raise RunError(f"{run_dir} exists and is not a run directory; choose another --out")
+        # A previous run of ours: start clean, so no stale time or processor
+        # directories mix with the new run's.
+        for name in ("fluid", "yade"):
+            shutil.rmtree(run_dir / name, ignore_errors=True)
+        for log in run_dir.glob("log.*"):
+            log.unlink()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    case_mod.save_json(case, run_dir / "case.json")
+    fluid = render_foam.write_case(case, run_dir / "fluid", coupled=not case.fluid_only)
+    env = foam_env()
+    run_tool(["blockMesh", "-case", str(fluid)], run_dir, run_dir / "log.blockMesh", env)
+    render_foam.write_fields(case, fluid)
+    if case.scene.kind == "sand_bed":
+        deposit_bed(run_dir)
+    if case.run.fluid_ranks > 1:
+        run_tool(["decomposePar", "-force", "-case", str(fluid)], run_dir,
+                  run_dir / "log.decomposePar", env)
+    return fluid
+
+
+DEPOSIT_SCRIPT = YADE_SCRIPTS / "deposit_bed.py"
+
+
+def deposit_bed(run_dir: Path) -> None:
+    """The sand bed, deposited once per parameter set and cached (runs/beds/)."""
+    env = dict(os.environ)
+    env.update(SCOUR_CASE=str(run_dir / "case.json"),
+               SCOUR_BED_CACHE=os.environ.get("SCOUR_BED_CACHE", str(BED_CACHE)),
+               PYTHONPATH=f"{BUILD / 'yadeimport'}:{ROOT}", SAND_BED_DEBUG="1")
+    yadeimport_link()
+    log = run_dir / "log.deposit"
+    with open(log, "w") as fh:
+        # yadeimport reads -j from argv: OpenMP threads of the deposition
+        threads = str(json.loads((run_dir / "case.json").read_text())["run"]["yade_threads"])
+        proc = subprocess.Popen(lifeline.wrap([SYSTEM_PYTHON, "-u", str(DEPOSIT_SCRIPT),
+                                               "-j", threads]),
+                                cwd=run_dir,
+                                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True)
+        last = 0.0
+        for line in proc.stdout:
+            fh.write(line)
+            fh.flush()
+            # progress at most every 10 s of wall time
+            if line.startswith("[deposit]") or "ERROR" in line or time.time() - last > 10:
+                print(line, end="", flush=True)
+                last = time.time()
+        rc = proc.wait()
+    if rc != 0:
+        tail = "".join(log.read_text().splitlines(True)[-15:])
+        raise RunError(f"bed deposition failed (exit {rc}); see {log}:\n{tail}")

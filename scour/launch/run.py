@@ -1,0 +1,174 @@
+"""Build a run directory from a case and launch the MPMD job YADE : scourFoam.
+
+    run dir/
+      case.json        the resolved case (YADE and post-processing read it)
+      run.json         launch record: command, ranks, versions, git commit
+      fluid/           the OpenFOAM case (0/ constant/ system/, processor*/)
+      yade/            trajectory.csv, final.json
+      log.yade         YADE's output (also echoed: progress, warnings)
+      log.scourFoam.R  one log per fluid world rank R; log.blockMesh, log.decomposePar
+"""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+from scour import case as case_mod
+from scour.core import lifeline
+from scour.core.atomic import write_json
+from scour.core.errors import RunError
+from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS
+
+from .environment import foam_env, run_tool, solver_binary, versions, yadeimport_link
+from .failures import explain_failure, explain_fluid_failure
+from .prepare import prepare
+
+
+YADE_SCRIPT = YADE_SCRIPTS / "run_coupled.py"
+
+
+FLUID_RANK = ROOT / "foam_coupling" / "run_fluid_rank.sh"
+
+
+def mpiexec_command(case: case_mod.Case, run_dir: Path) -> list:
+    K = case.run.fluid_ranks
+    env = foam_env()
+    fluid_ld = f"{env['FOAM_PSTREAM_SPLIT']}:{env.get('LD_LIBRARY_PATH', '')}"
+    cmd = ["mpiexec", "--oversubscribe",
+           "-n", "1", SYSTEM_PYTHON, "-u", str(YADE_SCRIPT), "-j", str(case.run.yade_threads),
+           ":",
+           # -x applies per application context (protocol spec 2.1): after the ':'.
+           "-n", str(K), "-x", f"LD_LIBRARY_PATH={fluid_ld}",
+           "bash", str(FLUID_RANK), str(solver_binary()), str(run_dir / "fluid"), str(run_dir)]
+    if K > 1:
+        cmd.append("-parallel")
+    return cmd
+
+
+def fluid_only_command(case: case_mod.Case, run_dir: Path) -> list:
+    """No YADE and no coupling peer: the solver alone, under mpiexec only for K > 1.
+
+    The stock libPstream serves here (all ranks are fluid ranks), so the
+    colour-1 split library is not put on the path.
+    """
+    K = case.run.fluid_ranks
+    solver = [str(solver_binary()), "-case", str(run_dir / "fluid")]
+    if K == 1:
+        return solver
+    return ["mpiexec", "--oversubscribe", "-n", str(K)] + solver + ["-parallel"]
+
+
+def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
+           prepared=False) -> dict:
+    """Run the job to the end; returns run.json. Raises RunError on failure.
+
+    A scene with grains runs the MPMD job YADE : scourFoam; a scene without
+    grains (scene.kind = 'none') runs the fluid solver alone. resume_t: continue
+    from that checkpoint (resume()), without preparing the run directory again.
+    prepared: the caller ran prepare() already (tests that edit the case first).
+    """
+    run_dir = Path(run_dir).resolve()
+    if resume_t is None and not prepared:
+        prepare(case, run_dir)
+    env = foam_env()
+    # Waiting MPI processes give up the core instead of busy-polling: on a shared
+    # machine this halved the per-grain exchange collectives (docs/performance.md).
+    # A value in the user's environment wins.
+    env.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
+    if resume_t is not None:
+        env["SCOUR_RESUME_T"] = resume_t
+    if case.fluid_only:
+        cmd = fluid_only_command(case, run_dir)
+        log_name = "log.scourFoam"
+    else:
+        cmd = mpiexec_command(case, run_dir)
+        env["SCOUR_CASE"] = str(run_dir / "case.json")
+        env["SCOUR_RUN_DIR"] = str(run_dir)
+        env["PYTHONPATH"] = f"{BUILD / 'yadeimport'}:{ROOT}"
+        yadeimport_link()
+        log_name = "log.yade" if resume_t is None else f"log.yade.resume-{resume_t}"
+    record = {"command": cmd, "fluid_ranks": case.run.fluid_ranks,
+              "fluid_only": case.fluid_only,
+              "started": time.strftime("%Y-%m-%dT%H:%M:%S"), **versions()}
+    write_json(run_dir / "run.json", record, default=str)
+
+    t0 = time.time()
+    proc = subprocess.Popen(lifeline.wrap(cmd), cwd=run_dir, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
+    last = [time.time()]
+    lines: list = []
+    repeats = {"not found in FOAM": 0}
+    progress = _FluidProgress(case, echo and case.fluid_only)
+
+    def pump():
+        with open(run_dir / log_name, "w") as log:
+            for line in proc.stdout:
+                log.write(line)
+                log.flush()
+                lines.append(line)
+                last[0] = time.time()
+                progress.see(line)
+                if "not found in FOAM" in line:
+                    # YADE repeats this on every exchange: show it once
+                    repeats["not found in FOAM"] += 1
+                    if repeats["not found in FOAM"] > 1:
+                        continue
+                if echo and (line.startswith("[yade]") or "WARNING" in line
+                             or "ERROR" in line or "Error" in line):
+                    print(line, end="", flush=True)
+
+    reader = threading.Thread(target=pump, daemon=True)
+    reader.start()
+    stalled = False
+    while proc.poll() is None:
+        time.sleep(0.5)
+        fluid_mtime = max((p.stat().st_mtime for p in run_dir.glob("log.scourFoam.*")),
+                          default=0.0)
+        quiet = time.time() - max(last[0], fluid_mtime)
+        if quiet > case.run.stall_timeout_s:
+            stalled = True
+            os.killpg(proc.pid, signal.SIGKILL)
+            break
+    rc = proc.wait()
+    reader.join(timeout=5)
+    record.update(returncode=rc, wall_s=time.time() - t0)
+    write_json(run_dir / "run.json", record, default=str)
+    if rc == 0 and not stalled and case.fluid_only and case.run.fluid_ranks > 1:
+        run_tool(["reconstructPar", "-case", str(run_dir / "fluid")], run_dir,
+                  run_dir / "log.reconstructPar", env)
+    if rc != 0 or stalled:
+        if case.fluid_only:
+            raise RunError("fluid-only run failed: " + explain_fluid_failure(
+                rc, "".join(lines), run_dir, stalled))
+        raise RunError("run failed: " + explain_failure(rc, "".join(lines), run_dir, stalled))
+    return record
+
+
+class _FluidProgress:
+    """Progress lines of a fluid-only run: simulated time, share done, ETA."""
+
+    def __init__(self, case: case_mod.Case, on: bool):
+        self.on, self.end = on, case.run.end_time_s
+        self.every = case.run.progress_interval_s
+        self.t0 = time.time()
+        self.next = self.t0 + self.every
+
+    def see(self, line: str) -> None:
+        if not self.on or not line.startswith("Time = "):
+            return
+        now = time.time()
+        if now < self.next:
+            return
+        self.next = now + self.every
+        try:
+            t = float(line.split("=", 1)[1])
+        except ValueError:
+            return
+        done = min(1.0, t / self.end)
+        eta = (now - self.t0) * (1 - done) / done if done > 0 else float("nan")
+        print(f"[fluid] t = {t:.4g} / {self.end:g} s ({100 * done:.0f} %), "
+              f"wall {now - self.t0:.0f} s, ETA {eta:.0f} s", flush=True)

@@ -1,0 +1,5 @@
+"""The validation layer: runs compared with experiments.
+
+    settling.py    ten Cate et al. (2002) E1-E4
+    rigid_pile.py  Roulund et al. (2005), pile on a rigid bed, mesh series
+"""
