@@ -1,4 +1,4 @@
-"""Readers for what a coupled run writes (numpy only; see scour/run.py for the layout)."""
+"""Readers for what a coupled run writes (numpy only; see scour/launch/run.py for the layout)."""
 from __future__ import annotations
 
 import json

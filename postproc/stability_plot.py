@@ -1,4 +1,4 @@
-"""The stability map of `scour bench stability` (scour/bench_stability.py): a PNG of
+"""The stability map of `scour bench stability` (scour/bench/stability.py): a PNG of
 the runs on pairs of the ratios the guards judge, coloured by outcome, and a markdown
 table."""
 from __future__ import annotations

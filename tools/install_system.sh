@@ -7,7 +7,7 @@ set -euo pipefail
 PKGS=(yade openfoam libopenmpi-dev openmpi-bin python3-mpi4py python3-numpy
       python3-pip python3-setuptools python3-venv build-essential flex bison dpkg-dev
       libscotch-dev libptscotch-dev zlib1g-dev libfftw3-dev libboost-system-dev
-      util-linux)   # util-linux: setpriv, so a killed run takes its job along (scour/lifeline.py)
+      util-linux)   # util-linux: setpriv, so a killed run takes its job along (scour/core/lifeline.py)
 
 missing=()
 for p in "${PKGS[@]}"; do

@@ -1,6 +1,6 @@
 """YADE side of a coupled run: build the scene of a case and exchange with scourFoam.
 
-Launched by `scour run` (scour/run.py), never by hand:
+Launched by `scour run` (scour/launch/run.py), never by hand:
 
     mpiexec --oversubscribe -n 1 /usr/bin/python3 -u yade_scripts/run_coupled.py -j N \
           : -n K scourFoam -case RUN/fluid [-parallel]

@@ -22,7 +22,7 @@ Deposition (``deposit``) is a preparation job, not the physics run:
   settles again: in the run the contacts carry the submerged weight only, and the
   soft contacts' dry overlaps would otherwise spring back after the release;
 - DEM step dt = 0.3 * 2/omega_n, omega_n = sqrt(pi^2 + ln^2 e)/t_c, the same rule
-  as scour/case.py dem_critical_step_s;
+  as scour/case/ dem_critical_step_s;
 - settled when, checked every CHECK_STEPS steps after the cloud's fall time,
   utils.unbalancedForce() < UNBALANCED_TOL (0.01) and the RMS grain speed is below
   SPEED_TOL * sqrt(g d50) (1 %: kinetic energy < 1e-4 m g d50 / 2 per grain) and
@@ -181,7 +181,7 @@ def surface(case, grains, cell_d50=2.0, clear_d50=1.0):
 
 
 def critical_step(case):
-    """0.3 * 2/omega_n of the case's spring-dashpot contact (scour/case.py's rule)."""
+    """0.3 * 2/omega_n of the case's spring-dashpot contact (scour/case/'s rule)."""
     g = case["grains"]
     omega = math.sqrt(math.pi ** 2 + math.log(g["restitution"]) ** 2) / g["contact_time_s"]
     return 0.3 * 2.0 / omega

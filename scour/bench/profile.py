@@ -1,6 +1,6 @@
 """`scour bench profile RUN_OR_CASE` and `scour bench exchange`: measured wall-time shares.
 
-profile: a finished run directory is analysed (scour/profile.py); a case name is run
+profile: a finished run directory is analysed (scour/bench/timings.py); a case name is run
 first (use --end-time to keep it short) into --out (default runs/profile-<case>).
 
 exchange: the exchange cost against the grain count. One short coupled run per count

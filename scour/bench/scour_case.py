@@ -19,7 +19,7 @@ freezing_pairs() sets each bed's frozen run against its unfrozen one (speed-up, 
 of the maximum scour and of the hole volume), spread() the unfrozen beds' spread.
 
 The fluid step cannot go up: the demo's 5e-3 s is at the Courant guard's limit (5.4e-3 s),
-nor the DEM step: 5e-4 s is 0.65 of the critical step (scour/guards.py refuses above).
+nor the DEM step: 5e-4 s is 0.65 of the critical step (scour/case/guards.py refuses above).
 
 Errors, against the reference run's last bed (postproc/bed.py surfaces on the case's bed
 grid, 2 d50 columns):
@@ -315,7 +315,7 @@ def figure(rows: list, path: Path, title: str) -> None:
 
 
 def check_settings(case: str, end_s: float) -> None:
-    """Every setting's case through the case loader's refusals (scour/case.py) before
+    """Every setting's case through the case loader's refusals (scour/case/) before
     anything is launched: a bad case name, end time or override is refused at once,
     naming the setting, instead of failing run after run."""
     from scour.core.paths import resolve_case

@@ -3,7 +3,7 @@
 Each sweep point is a short coupled run of a small settling cloud (the default base:
 cases/settling_cloud shrunk by BASE_SET to 216 grains of 0.5 mm in a 6 x 6 x 8 mm box,
 landing on the floor after about 15 ms), run with run.allow_unstable = true so that
-the pre-launch guards (scour/guards.py) only warn. The axes are varied one at a time
+the pre-launch guards (scour/case/guards.py) only warn. The axes are varied one at a time
 around that base, plus a few corners (`points()`):
 
 - dem_safety: dt_dem / dt_crit via coupling.dem_steps_per_exchange at fixed dt_fluid;

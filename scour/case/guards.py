@@ -47,7 +47,7 @@ def _dem_step(case) -> list:
                     f"coupling.dem_steps_per_exchange or grains.contact_time_s")]
 
 
-# The slip's gain per exchange G (scour/lag_stability.py) below this rings for
+# The slip's gain per exchange G (scour/case/lag_stability.py) below this rings for
 # more than a few exchanges: a warning, not a refusal (the stability map's dense
 # cloud stayed bounded at G = -0.42 and blew up at G = -1.85).
 RINGING_WARN = -0.5

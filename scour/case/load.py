@@ -1,5 +1,9 @@
 """Reading a case: a TOML file or a resolved case.json, with --set overrides, into a
-checked Case; and writing the resolved case.json that YADE and post-processing read."""
+checked Case; and writing the resolved case.json that YADE and post-processing read.
+
+A TOML case may name a base (`base = "../scour-base.toml"`, relative to the file that
+names it): the base is read first (it may name its own), then this file's tables are
+merged over it key by key; lists and scalars replace, they do not merge."""
 from __future__ import annotations
 
 import json
@@ -44,22 +48,58 @@ def from_dict(data: dict, name: str = "case") -> Case:
     return case
 
 
+def merge(base: dict, over: dict) -> dict:
+    """`over` merged into a copy of `base`: tables key by key (recursively), any other
+    value (list, scalar, or a table replacing a non-table) replaces."""
+    out = dict(base)
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = merge(out[k], v)
+        else:
+            out[k] = v
+    return out
+
+
+def _case_file(path: Path) -> Path:
+    return path / "case.toml" if path.is_dir() else path
+
+
+def read_toml(path: Path, _chain: tuple = ()) -> dict:
+    """A TOML case file with its `base` chain merged in; `name` is left as this file
+    sets it (a base's name is not inherited)."""
+    if tomllib is None:  # pragma: no cover
+        raise CaseError("reading TOML needs Python >= 3.11")
+    data = tomllib.loads(path.read_text())
+    base = data.pop("base", None)
+    if base is None:
+        return data
+    if not isinstance(base, str):
+        raise CaseError(f"case file {path}: base must be a path string, not {base!r}")
+    chain = _chain + (path.resolve(),)
+    bpath = _case_file(path.parent / base)
+    if not bpath.exists():
+        raise CaseError(f"case file {path}: base {bpath} does not exist")
+    if bpath.resolve() in chain:
+        raise CaseError(f"case file {path}: base {bpath} is a cycle "
+                        f"({' -> '.join(str(p) for p in chain + (bpath.resolve(),))})")
+    bdata = read_toml(bpath, chain)
+    bdata.pop("name", None)
+    return merge(bdata, data)
+
+
 def load(path, overrides=()) -> Case:
-    """Read a case: a TOML file (or a directory holding case.toml) or a resolved case.json.
+    """Read a case: a TOML file (or a directory holding case.toml; its `base` chain merged
+    in) or a resolved case.json.
 
     overrides: iterable of "section.key=value" strings (values parsed as JSON).
     """
-    path = Path(path)
-    if path.is_dir():
-        path = path / "case.toml"
+    path = _case_file(Path(path))
     if not path.exists():
         raise CaseError(f"case file {path} does not exist")
     if path.suffix == ".json":
         data = json.loads(path.read_text())
     else:
-        if tomllib is None:  # pragma: no cover
-            raise CaseError("reading TOML needs Python >= 3.11")
-        data = tomllib.loads(path.read_text())
+        data = read_toml(path)
     name = data.pop("name", path.parent.name if path.name == "case.toml" else path.stem)
     for ov in overrides:
         if "=" not in ov:

@@ -138,7 +138,7 @@ class Case:
 
     @property
     def blowup_velocity_m_s(self) -> float:
-        """Run-time blow-up bound on grain and fluid speeds (scour/guards.py)."""
+        """Run-time blow-up bound on grain and fluid speeds (scour/case/guards.py)."""
         return guards.velocity_limit_m_s(self)
 
     @property

@@ -432,7 +432,7 @@ def roulund_preset(level: str = "coarse") -> PileMesh:
     the paper's grid).
 
     All levels are meshes for wall functions: the bed's first cell centre sits at
-    z+ = 32-55 for the undisturbed u* = 0.0132 m/s (scour.inflow_profile), i.e.
+    z+ = 32-55 for the undisturbed u* = 0.0132 m/s (scour.foam.inflow_profile), i.e.
     bed cells of 4.9-8.4 mm; the pile's first cell is 2.8-8.9 mm. For a wall-resolved
     (z+ ~ 1) mesh use grading_for_first_cell for z_grading / radial_grading (and
     expect checkMesh's aspect-ratio warning far from the pile on the paper domain).

@@ -102,7 +102,7 @@ class Flow(Section):
     """The current driving a channel case (domain.kind = 'pile_channel')."""
     mean_velocity_m_s: float = si("m/s", 0.0, lo=0.0, hi=100.0,
                                   doc="depth-averaged inflow velocity V (log-law profile "
-                                      "over a smooth bed, scour/inflow_profile.py)")
+                                      "over a smooth bed, scour/foam/inflow_profile.py)")
     average_start_s: float = si("s", 0.0, lo=0.0, hi=1.0e5,
                                 doc="time-averaging (UMean, bed shear) starts here")
     initial_crossflow_m_s: float = si("m/s", 0.0, lo=-10.0, hi=10.0,
@@ -279,7 +279,7 @@ class Run(Section):
                         doc="largest Courant number the PISO scheme is run at")
     allow_unstable: bool = si("", False,
                               doc="expert: the stability refusals (DEM step, CFD step vs "
-                                  "tau_p, Courant, cell/grain volume; scour/guards.py) only "
+                                  "tau_p, Courant, cell/grain volume; scour/case/guards.py) only "
                                   "warn; for tests that provoke a blow-up on purpose")
     blowup_velocity_factor: float = si("1", 20.0, lo=1.0, hi=1.0e6,
                                        doc="stop the run when a grain or fluid cell is faster "

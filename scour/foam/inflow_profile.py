@@ -354,7 +354,7 @@ def write_inlet_values(case_dir, profile: LogLawInflow, patch: str = "inlet",
         d = DictProxy()
         d["value"] = nonuniform_list(v)
         path = out_dir / f"{patch}{name}"
-        write_text(path, f"// {patch} values of {name} written by scour.inflow_profile: "
+        write_text(path, f"// {patch} values of {name} written by scour.foam.inflow_profile: "
                          f"log law, V = {profile.V_m_s!r} m/s, H = {profile.H_m!r} m, "
                          f"u* = {profile.u_star!r} m/s\n" + str(FoamFileGenerator(d)))
         paths[name] = path

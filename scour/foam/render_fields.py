@@ -9,7 +9,7 @@ the settling cases and the pile channel share one table:
     outlet    inletOutlet         fixedValue 0    inletOutlet         calculated
     symmetry  symmetry            symmetry        symmetry            symmetry
 
-Inlet values come face by face from scour.inflow_profile (the exact face mean of
+Inlet values come face by face from scour.foam.inflow_profile (the exact face mean of
 the log law, so the inflow flux is V W H); decomposePar splits them for K ranks.
 """
 from __future__ import annotations
@@ -58,7 +58,7 @@ def boundary_fields(patches: dict, model: str, inflow=None) -> dict:
     """{field: {patch: bc dict}} for U, p and the model's turbulence fields.
 
     patches: {name: role}; inflow: None, or per-face inlet values in the patch's
-    face order (scour.inflow_profile.inlet_values): U (N, 3), k, omega, nut (N,).
+    face order (scour.foam.inflow_profile.inlet_values): U (N, 3), k, omega, nut (N,).
     """
     for name, role in patches.items():
         if role not in ROLES:

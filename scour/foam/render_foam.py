@@ -121,7 +121,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "timeFormat": "general",
         "timePrecision": 10,
         "runTimeModifiable": "false",
-        # scourFoam stops (FatalError naming the cell) above this |U| (scour/guards.py)
+        # scourFoam stops (FatalError naming the cell) above this |U| (scour/case/guards.py)
         "scourMaxVelocity": repr(case.blowup_velocity_m_s),
         **({"functions": _pile_functions(case)} if case.domain.kind == "pile_channel" else {}),
     })

@@ -17,7 +17,7 @@ OUT/results.csv, one row per run (SI units):
                    is below twice that; t50_growth_s: first time the depth reaches
                    initial + half of (end - initial), the half-time of this run's growth.
   froude           V / sqrt(g h), h = water depth above the bed (domain top - bed
-                   thickness); shields etc. from scour/sediment.py (far field, log law)
+                   thickness); shields etc. from scour/case/sediment.py (far field, log law)
   wall_s           the sweep's wall time for the run, summed over attempts (deposition,
                    meshing, coupled run, bed export); run_wall_s: the coupled job only
 OUT/plots/scour_vs_<key>.png    S/D against each varied key, with the equilibrium

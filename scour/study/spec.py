@@ -21,7 +21,7 @@ A CSV study names its settings in comment lines (`# base = scour-tiny`,
 
 Everything is checked before anything is launched: every key must be a case key,
 every value inside the study's declared range, and every run's case must pass the
-case loader's own refusals (scour/case.py). Bad input raises case_mod.CaseError.
+case loader's own refusals (scour/case/). Bad input raises case_mod.CaseError.
 """
 from __future__ import annotations
 
