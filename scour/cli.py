@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from scour import case as case_mod
+from scour.case import describe
 from scour.core.errors import RunError
 from scour.core.paths import resolve_case
 
@@ -20,117 +21,40 @@ def _load(args):
     return case_mod.load(resolve_case(args.case), over)
 
 
-def _fmt(v) -> str:
-    return "-" if v is None else f"{v:.3g}"
-
-
-def _stability_warnings(c, prefix: str) -> None:
-    from scour.case import guards
-    for w in guards.warnings(c):
-        print(f"{prefix}{w}", flush=True)
+def _say(lines) -> None:
+    for line in lines:
+        print(line, flush=True)
 
 
 def cmd_check(args) -> int:
-    c = _load(args)
-    _stability_warnings(c, f"case {c.name}: ")
-    if c.fluid_only:
-        co, u, dx = c.courant()
-        extra = (f", pile Re_D {c.pile_Re:.3g}" if c.domain.kind == "pile_channel" else "")
-        print(f"case {c.name}: ok (fluid only, {c.n_cells} cells, turbulence "
-              f"{c.fluid.turbulence}, dt {c.coupling.dt_fluid_s:g} s, Courant {co:.2g} "
-              f"(u {u:.3g} m/s, cell {dx:.3g} m){extra})")
-        return 0
-    if c.scene.kind == "sand_bed":
-        from scour.case import sediment
-        print(f"case {c.name}: sediment: {sediment.describe(c)}")
-    print(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
-          f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
-          f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p {c.particle_relaxation_time_s:.4g} s; "
-          f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
-          f"St {c.stokes_number:.3g})")
-    from scour.case import lag_stability
-    r = lag_stability.analyse(c)
-    print(f"case {c.name}: drag exchange: fluid fraction {r.eps:.3g} ({r.where}), slip gain "
-          f"{r.factor:.3g} per exchange, dt_fluid limit {r.dt_limit_s:.4g} s")
+    _say(describe.check_lines(_load(args)))
     return 0
 
 
 def cmd_run(args) -> int:
-    from scour.launch import resume, run
+    from scour.launch import finish, resume, run
     if args.resume:
         out = Path(args.resume)
         rec = resume.resume(out)
         c = case_mod.load(out / "case.json")
-        return _finish_run(c, out, rec)
-    if not args.case:
-        raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
-    c = _load(args)
-    _stability_warnings(c, "[scour] ")
-    out = Path(args.out) if args.out else (Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
-    if c.fluid_only:
-        print(f"[scour] {c.name}: fluid only (no YADE), {c.n_cells} cells, "
-              f"{c.run.fluid_ranks} rank(s), turbulence {c.fluid.turbulence} -> {out}",
-              flush=True)
     else:
-        if c.scene.kind == "sand_bed":
-            from scour.case import sediment
-            n = sediment.numbers(c)
-            print(f"[scour] {c.name}: {sediment.describe(c)}", flush=True)
-            if not n["clear_water"]:
-                print(f"[scour] WARNING: far-field Shields {n['shields']:.4f} is above the "
-                      f"critical {n['shields_critical']:.4f}: live-bed conditions, the whole "
-                      f"bed moves", flush=True)
-        print(f"[scour] {c.name}: {c.n_grains} grains, {c.n_cells} cells, "
-              f"{c.run.fluid_ranks} fluid rank(s), grain Re {c.settling_Re:.3g}, "
-              f"St {c.stokes_number:.3g} -> {out}", flush=True)
-    rec = run.launch(c, out)
-    return _finish_run(c, out, rec)
-
-
-def _finish_run(c, out, rec) -> int:
-    if c.scene.kind == "sand_bed":
-        from postproc import scour_run
-        m = scour_run.finish(out, rec)
-        below = m["max_scour_below_far_field_m"]
-        print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  max scour "
-              f"{m['max_scour_depth_m']:.4g} m ({m['max_scour_depth_m'] / m['d50_m']:.2f} d50) "
-              f"at {m['max_scour_location_m']} ({_fmt(below)} m below the far field's "
-              f"current level), far-field change "
-              f"{_fmt(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
-              f"{m['grains_in_bed']} in bed + {m['grains_removed']} removed + "
-              f"{m['grains_lost']} lost; bed files: {out}/bed/, metrics: {out}/metrics.json")
-        eq = m["equilibrium"]
-        refs = ", ".join(f"{k} {v:.2f}" for k, v in eq["references_S_over_D"].items())
-        print(f"[scour] S/D simulated {eq['simulated_S_over_D']:.3f} after "
-              f"{m['simulated_s']:.3g} s; equilibrium references (hours of scour): {refs}")
-        return 0
-    from postproc import export
-    summ = export.export(out)
-    if summ.get("fluid_only"):
-        print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  (fluid only, "
-              f"{len(summ['write_times'])} write times; ParaView: {out}/fluid/fluid.foam)")
-        return 0
-    print(f"[scour] done in {rec['wall_s']:.1f} s: {out}  ({summ['grains']} grains, "
-          f"{summ['exchanges']} exchanges, momentum imbalance <= "
-          f"{summ['max_momentum_imbalance']:.1e}; ParaView: {out}/vtk/, {out}/fluid/fluid.foam)")
+        if not args.case:
+            raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
+        c = _load(args)
+        out = Path(args.out) if args.out else (
+            Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+        _say(describe.launch_lines(c, out))
+        rec = run.launch(c, out)
+    _say(finish.finish(c, out, rec))
     return 0
 
 
 def cmd_validate(args) -> int:
-    out = Path(args.out or f"runs/validate-{args.what}")
     if args.what == "settling":
-        from scour.validate import settling as validate_settling
-        validate_settling.main(args.case, out, args.set or [])
-        print(f"[validate] summary: {out}/summary.md")
-        return 0
-    from scour.validate import rigid_pile as validate_pile
-    extra = list(args.set or [])
-    if args.fluid_ranks:
-        extra.append(f"run.fluid_ranks={args.fluid_ranks}")
-    levels = args.levels.split(",") if args.levels else validate_pile.DEFAULT_LEVELS
-    validate_pile.main(levels, out, extra)
-    print(f"[validate] grid convergence: {out}/convergence.md")
-    return 0
+        from scour.validate import settling
+        return settling.command(args)
+    from scour.validate import rigid_pile
+    return rigid_pile.command(args)
 
 
 def cmd_export_bed(args) -> int:
@@ -146,34 +70,16 @@ def cmd_export_bed(args) -> int:
 
 def cmd_bench(args) -> int:
     if args.what in ("profile", "exchange"):
-        from scour.bench import profile as bench_profile
-        return bench_profile.command(args)
-    if args.what == "stability":
-        from scour.bench import stability as bench_stability
-        return bench_stability.command(args)
-    if args.what == "scour":
-        from scour.bench import scour_case as bench_scour
-        rows = bench_scour.main(args.target or bench_scour.DEFAULT_CASE,
-                                Path(args.out or "runs/bench-scour"),
-                                end_s=args.end_time or bench_scour.DEFAULT_END_S,
-                                only=args.only.split(",") if args.only else None)
-        return 1 if any(r.get("failed") for r in rows) else 0
-    if args.pareto:
-        if args.case not in (None, "E4", "E1"):
-            raise case_mod.CaseError(f"bench settling --pareto --case {args.case!r}: E4 or E1")
-        from scour.bench import pareto as bench_pareto
-        out = Path(args.out or "runs/bench-settling-pareto")
-        rows = bench_pareto.main(args.case or "E4", out, end_time=args.end_time)
-        print(f"[bench] table: {out}/bench_pareto.md, plot: {out}/bench_pareto.png")
-        return 1 if any(r.get("failed") for r in rows) else 0
-    if args.case not in (None, "E1", "E3", "E4", "all"):
-        raise case_mod.CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
-    from scour.bench import settling as bench_settling
-    out = Path(args.out or f"runs/bench-{args.what}")
-    rows = bench_settling.main(args.case, out, paper_box=args.paper_box,
-                               fine_mesh=args.fine_mesh, end_time=args.end_time)
-    print(f"[bench] table: {out}/bench_settling.md")
-    return 1 if any(r.get("failed") for r in rows) else 0
+        from scour.bench import profile as bench
+    elif args.what == "stability":
+        from scour.bench import stability as bench
+    elif args.what == "scour":
+        from scour.bench import scour_case as bench
+    elif args.pareto:
+        from scour.bench import pareto as bench
+    else:
+        from scour.bench import settling as bench
+    return bench.command(args)
 
 
 def cmd_sweep(args) -> int:

@@ -34,9 +34,11 @@ import math
 import time
 from pathlib import Path
 
-from . import settling as bs
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
+from scour.core.errors import CaseError
+
+from . import settling as bs
 
 CASES = ("E4", "E1")
 CSV_COLUMNS = ["solver", "case", "cells", "dt_s", "coupling_interval", "void_fraction",
@@ -237,3 +239,13 @@ def main(case: str, out: Path, end_time: float | None = None, only=None) -> list
               f"{r['wall_s']:.1f} s, {100 * r['plateau_rel_error']:+.1f} %", flush=True)
     print(f"[bench] total {time.time() - t_all:.0f} s -> {out}/bench_pareto.csv", flush=True)
     return rows
+
+
+def command(args) -> int:
+    """`scour bench settling --pareto [--case E4|E1]`: 1 if a run failed."""
+    if args.case not in (None, "E4", "E1"):
+        raise CaseError(f"bench settling --pareto --case {args.case!r}: E4 or E1")
+    out = Path(args.out or "runs/bench-settling-pareto")
+    rows = main(args.case or "E4", out, end_time=args.end_time)
+    print(f"[bench] table: {out}/bench_pareto.md, plot: {out}/bench_pareto.png")
+    return 1 if any(r.get("failed") for r in rows) else 0

@@ -18,8 +18,8 @@ import math
 from pathlib import Path
 
 from scour import case as case_mod
-from . import timings as profile
 
+from . import timings as profile
 
 
 def _overrides(args) -> list:

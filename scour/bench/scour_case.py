@@ -50,11 +50,12 @@ from pathlib import Path
 
 import numpy as np
 
-from . import pareto as bench_pareto
-from scour.core import tables
 from scour import case as case_mod
+from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.paths import ROOT
+
+from . import pareto as bench_pareto
 
 DEFAULT_CASE = "scour-demo"
 DEFAULT_END_S = 2.5
@@ -358,3 +359,11 @@ def main(case: str = DEFAULT_CASE, out: Path | str = "runs/bench-scour",
                  f"time, against a run with both time steps halved")
     print(f"[bench] total {time.time() - t_all:.0f} s -> {out}/bench_scour.md", flush=True)
     return rows
+
+
+def command(args) -> int:
+    """`scour bench scour [RUN_OR_CASE]`: 1 if a run failed."""
+    rows = main(args.target or DEFAULT_CASE, Path(args.out or "runs/bench-scour"),
+                end_s=args.end_time or DEFAULT_END_S,
+                only=args.only.split(",") if args.only else None)
+    return 1 if any(r.get("failed") for r in rows) else 0

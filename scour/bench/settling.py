@@ -38,14 +38,13 @@ from pathlib import Path
 import numpy as np
 
 from postproc import settling
-
 from scour import case as case_mod
-from scour.foam import render_dpmfoam
-from scour.core.errors import RunError
-from scour.launch.environment import foam_env
 from scour.core import tables
-from scour.validate import settling as validate_settling
 from scour.core.atomic import write_json, write_text
+from scour.core.errors import CaseError, RunError
+from scour.foam import render_dpmfoam
+from scour.launch.environment import foam_env
+from scour.validate import settling as validate_settling
 
 DPMFOAM = "/usr/bin/DPMFoam"
 CSV_COLUMNS = ["solver", "case", "cells", "dt_s", "coupling_interval", "wall_s",
@@ -419,3 +418,14 @@ def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool 
               f"{100 * q['dpm_error']:+.1f} %)", flush=True)
     print(f"[bench] total {time.time() - t_all:.0f} s -> {out}/bench_settling.csv", flush=True)
     return rows
+
+
+def command(args) -> int:
+    """`scour bench settling [--case E1|E3|E4|all]`: 1 if a run failed."""
+    if args.case not in (None, "E1", "E3", "E4", "all"):
+        raise CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
+    out = Path(args.out or f"runs/bench-{args.what}")
+    rows = main(args.case, out, paper_box=args.paper_box, fine_mesh=args.fine_mesh,
+                end_time=args.end_time)
+    print(f"[bench] table: {out}/bench_settling.md")
+    return 1 if any(r.get("failed") for r in rows) else 0

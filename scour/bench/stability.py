@@ -256,6 +256,7 @@ def measure(case, run_dir: Path) -> dict:
     """Largest grain and fluid speeds, grain kinetic energy, and whether every output
     is finite, from what the run wrote (whatever exists)."""
     import numpy as np
+
     from postproc import readers
     res = {"max_grain_speed_m_s": None, "max_fluid_speed_m_s": None, "max_courant": None,
            "max_flux_speed_m_s": None, "max_grain_ke_J": None, "nonfinite": []}

@@ -22,7 +22,6 @@ from .pile_mesh import PileMesh, PileMeshError, cell_count, first_cell_heights
 from .sections import SECTIONS, Coupling, Domain, Flow, Fluid, Grains, Pile, Run, Scene
 
 
-
 @dataclass(frozen=True)
 class Case:
     name: str

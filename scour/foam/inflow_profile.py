@@ -344,6 +344,7 @@ def write_inlet_values(case_dir, profile: LogLawInflow, patch: str = "inlet",
     (blockMesh first). Returns {field: path}."""
     from PyFoam.Basics.DataStructures import DictProxy
     from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
+
     from scour.core.atomic import write_text
 
     vals = inlet_values(profile, read_patch_faces(case_dir, patch))

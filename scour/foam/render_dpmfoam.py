@@ -22,8 +22,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from scour.core.atomic import write_text
 from scour.case import Case
+from scour.core.atomic import write_text
 
 ALPHA_MAX_UNITY = 1e-6     # alpha_c >= 1 - 1e-6: the fluid fraction forced to 1
 ALPHA_MAX_DEFAULT = 0.99   # DPMFoam's usual value (runs away here, see the baseline)

@@ -10,10 +10,10 @@ from pathlib import Path
 from PyFoam.Basics.DataStructures import DictProxy, Vector
 from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
 
-from scour.core.atomic import write_text
 from scour.case import Case
-from . import block_mesh
-from . import render_fields
+from scour.core.atomic import write_text
+
+from . import block_mesh, render_fields
 
 
 def _dict(entries: dict) -> DictProxy:
@@ -231,6 +231,7 @@ def write_fields(case: Case, fluid_dir: Path) -> None:
         render_fields.write_fields(_write, fluid_dir, {"walls": "wall"}, model)
         return
     from . import inflow_profile
+
     # Over a sand bed the current runs above the bed surface z_b; the inlet faces
     # in the bed get no inflow (the bed is held by the DEM's upstream wall).
     z_b = case.scene.bed_thickness_m if case.scene.kind == "sand_bed" else 0.0

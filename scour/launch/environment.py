@@ -10,7 +10,6 @@ from pathlib import Path
 from scour.core.errors import RunError
 from scour.core.paths import BUILD, ROOT
 
-
 _foam_env_cache: dict | None = None
 
 

@@ -6,7 +6,6 @@ from pathlib import Path
 
 from scour.core import checkpoint_files
 
-
 _DEATH = re.compile(r"rank (\d+) with PID (\d+) on node \S+ (exited on signal (\d+)|"
                     r"exited with status (\d+)|returned a non-zero exit code)")
 

@@ -27,7 +27,6 @@ from .environment import foam_env, run_tool, solver_binary, versions, yadeimport
 from .failures import explain_failure, explain_fluid_failure
 from .prepare import prepare
 
-
 YADE_SCRIPT = YADE_SCRIPTS / "run_coupled.py"
 
 

@@ -40,7 +40,6 @@ except ModuleNotFoundError:  # pragma: no cover
 from scour import case as case_mod
 from scour.core.paths import STUDIES
 
-
 #: Runs a study may launch without --yes (a guard against an accidental large grid).
 DEFAULT_MAX_RUNS = 16
 

@@ -10,10 +10,9 @@ import subprocess
 import time
 from pathlib import Path
 
+from scour import case as case_mod
 from scour.core.atomic import write_json
 from scour.core.paths import ROOT, SYSTEM_PYTHON
-
-from scour import case as case_mod
 
 from . import aggregate as study_pp
 from .layout import check_owner, error_text, others_in, read_json, run_dir, state, write_status

@@ -14,10 +14,10 @@ from pathlib import Path
 
 from scour import case as case_mod
 from scour.case import pile_mesh as mesh_pile
-from scour.launch import run as run_mod
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.paths import ROOT
+from scour.launch import run as run_mod
 
 CASE_DIR = ROOT / "cases" / "rigid-pile"
 LEVELS = ("xcoarse", "coarse", "medium", "fine")
@@ -80,3 +80,14 @@ def main(levels, out: Path, extra=()) -> list:
               f"St {m.get('strouhal')}, wall {m['wall_s']:.0f} s", flush=True)
         write_convergence(rows, out)
     return rows
+
+
+def command(args) -> int:
+    """`scour validate rigid-pile [--levels ...] [--fluid-ranks K]`."""
+    out = Path(args.out or "runs/validate-rigid-pile")
+    extra = list(args.set or [])
+    if args.fluid_ranks:
+        extra.append(f"run.fluid_ranks={args.fluid_ranks}")
+    main(args.levels.split(",") if args.levels else DEFAULT_LEVELS, out, extra)
+    print(f"[validate] grid convergence: {out}/convergence.md")
+    return 0

@@ -14,14 +14,12 @@ from __future__ import annotations
 import time
 from pathlib import Path
 
-from postproc import readers
-from postproc import settling
-
+from postproc import readers, settling
 from scour import case as case_mod
-from scour.launch import run as run_mod
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.paths import ROOT
+from scour.launch import run as run_mod
 
 CASE_DIR = ROOT / "cases" / "tencate2002"
 CASES = ("E1", "E2", "E3", "E4")
@@ -80,3 +78,11 @@ def main(which: str, out: Path, extra=()) -> list:
               flush=True)
         write_summary(rows, out)
     return rows
+
+
+def command(args) -> int:
+    """`scour validate settling [--case ...]`."""
+    out = Path(args.out or "runs/validate-settling")
+    main(args.case, out, args.set or [])
+    print(f"[validate] summary: {out}/summary.md")
+    return 0

@@ -1,0 +1,54 @@
+"""What `scour check` and `scour run` say about a case before anything runs: its
+stability warnings, the grain and fluid numbers, the sediment regime, the drag
+exchange's gain. Lines of text, printed by the CLI."""
+from __future__ import annotations
+
+from . import guards, lag_stability, sediment
+
+
+def stability_warnings(c, prefix: str) -> list:
+    return [f"{prefix}{w}" for w in guards.warnings(c)]
+
+
+def check_lines(c) -> list:
+    """The report of `scour check`: stability warnings first, then the numbers."""
+    out = stability_warnings(c, f"case {c.name}: ")
+    if c.fluid_only:
+        co, u, dx = c.courant()
+        extra = (f", pile Re_D {c.pile_Re:.3g}" if c.domain.kind == "pile_channel" else "")
+        out.append(f"case {c.name}: ok (fluid only, {c.n_cells} cells, turbulence "
+                   f"{c.fluid.turbulence}, dt {c.coupling.dt_fluid_s:g} s, Courant {co:.2g} "
+                   f"(u {u:.3g} m/s, cell {dx:.3g} m){extra})")
+        return out
+    if c.scene.kind == "sand_bed":
+        out.append(f"case {c.name}: sediment: {sediment.describe(c)}")
+    out.append(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
+               f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
+               f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p "
+               f"{c.particle_relaxation_time_s:.4g} s; "
+               f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
+               f"St {c.stokes_number:.3g})")
+    r = lag_stability.analyse(c)
+    out.append(f"case {c.name}: drag exchange: fluid fraction {r.eps:.3g} ({r.where}), slip "
+               f"gain {r.factor:.3g} per exchange, dt_fluid limit {r.dt_limit_s:.4g} s")
+    return out
+
+
+def launch_lines(c, out_dir) -> list:
+    """What `scour run` says before it launches: warnings, the regime, the sizes."""
+    out = stability_warnings(c, "[scour] ")
+    if c.fluid_only:
+        out.append(f"[scour] {c.name}: fluid only (no YADE), {c.n_cells} cells, "
+                   f"{c.run.fluid_ranks} rank(s), turbulence {c.fluid.turbulence} -> {out_dir}")
+        return out
+    if c.scene.kind == "sand_bed":
+        n = sediment.numbers(c)
+        out.append(f"[scour] {c.name}: {sediment.describe(c)}")
+        if not n["clear_water"]:
+            out.append(f"[scour] WARNING: far-field Shields {n['shields']:.4f} is above the "
+                       f"critical {n['shields_critical']:.4f}: live-bed conditions, the whole "
+                       f"bed moves")
+    out.append(f"[scour] {c.name}: {c.n_grains} grains, {c.n_cells} cells, "
+               f"{c.run.fluid_ranks} fluid rank(s), grain Re {c.settling_Re:.3g}, "
+               f"St {c.stokes_number:.3g} -> {out_dir}")
+    return out

@@ -1,0 +1,35 @@
+"""What a finished run leaves and says: a sand-bed run's metrics and bed files
+(postproc/scour_run.py), the VTK export of the others, and the closing lines."""
+from __future__ import annotations
+
+from postproc import export, scour_run
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.3g}"
+
+
+def finish(c, out, rec) -> list:
+    """Post-process a finished run in out; returns the lines to print."""
+    if c.scene.kind == "sand_bed":
+        m = scour_run.finish(out, rec)
+        below = m["max_scour_below_far_field_m"]
+        eq = m["equilibrium"]
+        refs = ", ".join(f"{k} {v:.2f}" for k, v in eq["references_S_over_D"].items())
+        return [f"[scour] done in {rec['wall_s']:.1f} s: {out}  max scour "
+                f"{m['max_scour_depth_m']:.4g} m ({m['max_scour_depth_m'] / m['d50_m']:.2f} d50) "
+                f"at {m['max_scour_location_m']} ({_fmt(below)} m below the far field's "
+                f"current level), far-field change "
+                f"{_fmt(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
+                f"{m['grains_in_bed']} in bed + {m['grains_removed']} removed + "
+                f"{m['grains_lost']} lost; bed files: {out}/bed/, metrics: {out}/metrics.json",
+                f"[scour] S/D simulated {eq['simulated_S_over_D']:.3f} after "
+                f"{m['simulated_s']:.3g} s; equilibrium references (hours of scour): {refs}"]
+    summ = export.export(out)
+    if summ.get("fluid_only"):
+        return [f"[scour] done in {rec['wall_s']:.1f} s: {out}  (fluid only, "
+                f"{len(summ['write_times'])} write times; ParaView: {out}/fluid/fluid.foam)"]
+    return [f"[scour] done in {rec['wall_s']:.1f} s: {out}  ({summ['grains']} grains, "
+            f"{summ['exchanges']} exchanges, momentum imbalance <= "
+            f"{summ['max_momentum_imbalance']:.1e}; ParaView: {out}/vtk/, "
+            f"{out}/fluid/fluid.foam)"]
