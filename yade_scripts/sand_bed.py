@@ -66,6 +66,7 @@ except ImportError:  # no YADE: bed_key, check, surface and the cache files stil
     O = None
 
 from scour.case import CaseError, from_dict
+from scour.case.checks import check_sand_bed
 
 # Bump when the deposition procedure changes what it produces: old caches miss.
 # 2: settled = at most 0.1 % fast grains (1 required none: rattlers could hang it).
@@ -148,9 +149,10 @@ def bed_key(case):
 
 
 def check(case):
-    """Refuse a bed that cannot be built, naming the parameter: the case's own checks
-    (scour/case/checks.py), so this side and `scour check` refuse the same inputs."""
-    from_dict(case)
+    """Refuse a bed that cannot be built, naming the parameter: the case's own bed
+    rules (scour/case/checks.py check_sand_bed), so this side and `scour check` refuse
+    the same inputs. Only the bed's: a deposition needs no mesh or time step."""
+    check_sand_bed(from_dict(case, cross_checks=False))
 
 
 def surface(case, grains, cell_d50=2.0, clear_d50=1.0):

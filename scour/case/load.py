@@ -35,7 +35,10 @@ def set_dotted(data: dict, key: str, raw: str) -> None:
     data.setdefault(sec, {})[name] = value
 
 
-def from_dict(data: dict, name: str = "case") -> Case:
+def from_dict(data: dict, name: str = "case", cross_checks: bool = True) -> Case:
+    """A Case from a dict (a TOML's tables or a case.json). Every value is range-checked;
+    cross_checks=False leaves the cross-parameter checks to the caller (YADE's sand bed
+    asks only the bed's, scour/case/checks.py check_sand_bed)."""
     data = dict(data)
     data.pop("derived", None)
     name = data.pop("name", name)
@@ -44,7 +47,8 @@ def from_dict(data: dict, name: str = "case") -> Case:
         raise CaseError(f"unknown section(s) {unknown}; known: {sorted(SECTIONS)}")
     parts = {sec: cls.from_dict(sec, data.get(sec, {})) for sec, cls in SECTIONS.items()}
     case = Case(name=name, **parts)
-    checks.check(case)
+    if cross_checks:
+        checks.check(case)
     return case
 
 
