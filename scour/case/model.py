@@ -1,13 +1,10 @@
-"""One case description, declared once, with SI units and allowed ranges.
+"""The Case: a run's sections together, and every number derived from them, computed
+in one place (relaxation time, settling velocity, Re, Stokes number, the DEM's critical
+step, the pile mesh, cell and grain counts, the Courant number).
 
-Everything downstream reads this: the OpenFOAM dictionaries (scour/foam/render_foam.py),
-the YADE script (yade_scripts/run_coupled.py) and post-processing. It is
-stdlib-only on purpose, so that YADE's interpreter (/usr/bin/python3.11) imports
-it without extra packages.
-
-A case file is TOML with one table per section below; keys carry their unit in
-their name (``diameter_m``, ``mu_Pa_s``). Unknown keys and out-of-range values
-are refused with the parameter, the value and the allowed range.
+Everything downstream reads it: the OpenFOAM dictionaries (scour/foam/render_foam.py),
+the YADE script (yade_scripts/run_coupled.py, through case.json) and post-processing.
+Stdlib only, so that YADE's interpreter (/usr/bin/python3.11) imports it.
 """
 from __future__ import annotations
 
