@@ -17,7 +17,11 @@ import subprocess
 import sys
 import time
 
+import pytest
+
 from conftest import ROOT
+from scour.core import checkpoint_files
+from scour.launch import resume as resume_mod
 
 
 def _scour(args, timeout_s=90):
@@ -29,19 +33,27 @@ def _scour(args, timeout_s=90):
 
 def test_dem_blowup_is_named(built, tmp_path):
     out = tmp_path / "run"
-    p, wall = _scour(["run", "resting_bed", "--out", str(out),
-                      "--set", "grains.contact_time_s=1e-7", "--set", "scene.settle_time_s=0",
-                      "--set", "run.end_time_s=0.05", "--set", "run.allow_unstable=true",
-                      "--set", "run.stall_timeout_s=30"])
+    over = ["grains.contact_time_s=1e-7", "scene.settle_time_s=0", "run.end_time_s=0.05",
+            "run.allow_unstable=true", "run.stall_timeout_s=30"]
+    p, wall = _scour(["run", "resting_bed", "--out", str(out)]
+                     + [a for o in over for a in ("--set", o)])
     print(f"{wall:.1f} s: {p.stderr.strip()}")
     assert p.returncode == 1
     assert "would refuse" in p.stdout and "DEM critical step" in p.stdout  # warned first
     err = p.stderr
     assert "YADE stopped on a blow-up: BLOW-UP: grain" in err, err
-    assert re.search(r"DEM step \d+ \(coupled time", err), err
+    at = re.search(r"DEM step (\d+) \(coupled time (\S+) s\)", err)
+    assert at, err
     assert re.search(r"grain \d+ (moves at|has a non-finite state)", err), err
     assert "checkpoint" in err
-    assert wall < 60
+    # stopped promptly: at the step it names, well before the end, nothing saved after it
+    from scour import case as case_mod
+    c = case_mod.load(ROOT / "cases" / "resting_bed", over)
+    step, t = int(at.group(1)), float(at.group(2))
+    steps = round(c.run.end_time_s / c.coupling.dt_dem_s)
+    assert 0 < step < 0.5 * steps and 0 < t < 0.5 * c.run.end_time_s, (step, steps, t)
+    saved = checkpoint_files.names(out / "yade" / "checkpoints")
+    assert all(float(n) <= t for n in saved), (saved, t)
 
 
 def test_refused_without_expert_flag(built, tmp_path):
@@ -78,6 +90,9 @@ def test_fluid_explosion_is_named(built, tmp_path):
         raise AssertionError("the run with 1e30 m/s in U completed")
     print(f"{time.time() - t0:.1f} s: {msg}")
     assert "the fluid solver stopped on a blow-up: exploding U in cell" in msg, msg
-    assert re.search(r"at \(\S+ \S+ \S+\) m, time \S+ s, time step 1", msg), msg
+    at = re.search(r"at \(\S+ \S+ \S+\) m, time (\S+) s, time step 1\b", msg)
+    assert at, msg
     assert "> scourMaxVelocity" in msg, msg
-    assert time.time() - t0 < 60
+    # stopped promptly: after the first step, and no fluid time was written after it
+    assert float(at.group(1)) == pytest.approx(c.coupling.dt_fluid_s)
+    assert resume_mod.fluid_times_written(out / "fluid") == {}

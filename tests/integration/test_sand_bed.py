@@ -56,9 +56,14 @@ O.dt = 1.234e-5
 O.materials.append(FrictMat())
 O.bodies.append(sphere((1, 1, 1), 0.1))
 t0 = time.time()
+deposit_calls = []
+deposit_any = sand_bed._deposit_any
+sand_bed._deposit_any = lambda c: deposit_calls.append(1) or deposit_any(c)
 grains, info = sand_bed.load_or_deposit(case, os.environ["SAND_BED_CACHE"])
+sand_bed._deposit_any = deposit_any
 out["info"] = {k: v for k, v in info.items() if k != "stats"}
 out["call_s"] = time.time() - t0
+out["deposit_calls"] = len(deposit_calls)
 out["caller_scene"] = [len(O.bodies), len(O.materials), O.dt]
 
 
@@ -299,7 +304,9 @@ def test_second_call_is_a_cache_hit_with_the_same_grains(bed):
     assert Path(first["info"]["path"]).name == f"bed-{sand_bed.bed_key(CASE)}.csv"
     assert second["info"]["grains"] == first["info"]["grains"] == len(bed["grains"])
     print(f"miss {first['call_s']:.2f} s, hit {second['call_s']:.3f} s")
-    assert second["call_s"] < 0.2 * first["call_s"]
+    # the hit read the file: no deposition ran and none was timed
+    assert first["deposit_calls"] == 1 and second["deposit_calls"] == 0
+    assert first["info"]["deposit_wall_s"] > 0 and second["info"]["deposit_wall_s"] == 0
     # the deposition left the caller's scene and time step alone
     assert first["caller_scene"] == [1, 1, 1.234e-5]
     assert second["caller_scene"] == [1, 1, 1.234e-5]

@@ -34,28 +34,32 @@ def test_viscosity_slip_is_refused():
 def test_lid_holds_back_the_start(run_case, tmp_path):
     # E1 released 1.67 d below the closed lid: Brenner's normal-wall factor acts
     # on a grain leaving a wall as well (Stokes flow is reversible). Quasi-steady,
-    # the speed ratio with/without it is f_SN / (f_SN + L(h) - L(5 d)) ~ 0.84 at
-    # the start (f_SN ~ 1.15, L(3.4 a) = 1.34, L(10 a) = 1.12); the lid
-    # recedes as the sphere falls, so the ratio at 0.25 s lies above that.
+    # the speed ratio with/without it is f_SN / (f_SN + L(h) - L(r d)) ~ 0.84 at
+    # the start with the case's range r = 5 (f_SN ~ 1.15, L(3.4 a) = 1.34,
+    # L(10 a) = 1.12); the lid recedes as the sphere falls, so the ratio at 0.25 s
+    # lies above that.
+    from scour import case as case_mod
+    r = case_mod.load(validate_settling.CASE_DIR).coupling.wall_lubrication_range
     over = validate_settling.overrides("E1")
     over = [o for o in over if not o.startswith(("run.end_time_s", "run.write_interval_s"))]
     short = ["run.end_time_s=0.25", "run.write_interval_s=0.25"]
     w = {}
-    for rng in (0.0, 5.0):
+    for rng in (0.0, r):
         d = run_case("tencate2002", *over, *short, f"coupling.wall_lubrication_range={rng}",
                      *(["coupling.wall_tangential=none"] if rng == 0 else []),
                      out=tmp_path / f"range{rng}")
         tr = readers.read_trajectory(d)
         w[rng] = np.interp(0.25, tr["t_s"], tr["vz_m_s"])
-    ratio = w[5.0] / w[0.0]
-    print(f"w(0.25 s): {w[0.0]:.5f} m/s without, {w[5.0]:.5f} m/s with Brenner (ratio {ratio:.3f})")
-    assert w[0.0] < 0 and w[5.0] < 0
+    ratio = w[r] / w[0.0]
+    print(f"w(0.25 s): {w[0.0]:.5f} m/s without, {w[r]:.5f} m/s with Brenner within {r:g} d "
+          f"(ratio {ratio:.3f})")
+    assert w[0.0] < 0 and w[r] < 0
     assert 0.84 < ratio < 0.97
 
 
 def test_side_wall_holds_back_a_sphere_falling_beside_it(run_case, tmp_path):
     # E1 released with a gap of 0.67 d to a side wall (the nearest wall): Faxen's
-    # parallel-wall factor, relative to its value at the 5 d range, adds
+    # parallel-wall factor, relative to its value at the case's range (5 d), adds
     # F(h = a/0.75) - F(5 d) = 1.311 - 1.054 = 0.257 of the Stokes drag.
     # Quasi-steady the speed ratio with/without it is f_SN / (f_SN + 0.257) ~ 0.82
     # (f_SN ~ 1.15); still accelerating at 0.25 s (history force), the ratio

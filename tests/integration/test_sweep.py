@@ -18,6 +18,7 @@ from pathlib import Path
 import pytest
 
 from conftest import ROOT
+from figure_checks import TAB_BLUE, assert_figure_png
 
 STUDY = """
 [study]
@@ -113,7 +114,9 @@ def test_killed_sweep_restarts_only_unfinished_runs(built, tmp_path):
     import pyvista as pv
     mb = pv.read(str(out / "bed_profiles.vtm"))
     assert mb.n_blocks == 2 and mb[0].n_points == n
-    assert (out / "plots" / "scour_vs_flow.mean_velocity_m_s.png").stat().st_size > 10000
+    # scour/study/aggregate.py plot_vs: 11.5 x 5 in at 120 dpi, the one group in C0
+    assert_figure_png(out / "plots" / "scour_vs_flow.mean_velocity_m_s.png", (11.5, 5), 120,
+                      colours=(TAB_BLUE,))
     assert not _leftovers(tmp_path)
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from figure_checks import assert_figure_png, kept_figures
 from postproc import bed
 from scour import case as case_mod
 
@@ -312,7 +313,22 @@ def test_scour_history(run_dir):
 
 def test_export_bed_writes_every_file(run_dir):
     import pyvista as pv
-    out = bed.export_bed(run_dir, formats="csv,vtk,png")
+    with kept_figures() as figs:
+        out = bed.export_bed(run_dir, formats="csv,vtk,png")
+        change, profiles, history = figs
+        # what the figures drew: the deepest point, each history column, each profile
+        (mark,) = [ln for ln in change.axes[0].get_lines()
+                   if ln.get_label().startswith("max scour")]
+        assert [mark.get_xdata()[0], mark.get_ydata()[0]] == \
+            out["metrics"]["max_scour_location_m"]
+        hist = np.array(bed.scour_history(run_dir))
+        drawn = history.axes[0].get_lines()[:len(bed.HISTORY_COLUMNS) - 1]
+        for k, ln in enumerate(drawn, start=1):
+            np.testing.assert_allclose(ln.get_xdata(), hist[:, 0])
+            np.testing.assert_allclose(ln.get_ydata(), hist[:, k])
+        drawn_profiles = {ax.get_title(): [ln for ln in ax.get_lines()
+                                           if ln.get_label() == "t = 1 s"][0]
+                          for ax in profiles.axes}
     d = run_dir / "bed"
     assert Path(out["out_dir"]) == d and out["times"] == ["1.0"]
     want = {"z_bed_1.0.csv", "profiles_1.0.csv", "scour_history.csv", "bed_1.0.vts",
@@ -327,6 +343,10 @@ def test_export_bed_writes_every_file(run_dir):
     lines = (d / "profiles_1.0.csv").read_text().splitlines()
     assert lines[0] == "profile,s_m,z_bed_m,dz_m"
     assert {ln.split(",")[0] for ln in lines[1:]} == {"centreline", "transverse"}
+    assert set(drawn_profiles) == {"centreline", "transverse"}
+    for name, ln in drawn_profiles.items():
+        rows = [[float(v) for v in r.split(",")[1:3]] for r in lines[1:] if r.startswith(name)]
+        np.testing.assert_allclose(np.column_stack([ln.get_xdata(), ln.get_ydata()]), rows)
     hist = np.genfromtxt(d / "scour_history.csv", delimiter=",", names=True)
     assert hist.dtype.names == bed.HISTORY_COLUMNS and hist["t_s"].tolist() == [0.0, 1.0]
     # VTK and PNG open
@@ -337,9 +357,10 @@ def test_export_bed_writes_every_file(run_dir):
     cloud = pv.read(d / "grains_1.0.vtp")
     assert cloud.n_points == len(bed.read_grains(run_dir / "yade/grains/1.0.csv")["x_m"])
     assert "radius_m" in cloud.point_data
-    for png in ("bed_change_1.0.png", "profiles_1.0.png", "scour_history.png"):
-        img = pv.read(d / png)
-        assert img.n_points > 10000
+    aspect = (GRID.y1 - GRID.y0) / (GRID.x1 - GRID.x0)
+    for png, size in (("bed_change_1.0.png", (10, max(3.0, 10 * aspect) + 1.0)),
+                      ("profiles_1.0.png", (9, 7)), ("scour_history.png", (8, 4.5))):
+        assert_figure_png(d / png, size, 120)
     # metrics
     m = json.loads((d / "metrics_bed.json").read_text())
     assert m == json.loads(json.dumps(out["metrics"]))

@@ -2,6 +2,10 @@
 import csv
 import json
 
+import numpy as np
+import pytest
+
+from figure_checks import TAB_BLUE, TAB_RED, assert_figure_png, kept_figures
 from scour.bench import pareto as bp
 from scour.bench import settling as bs
 
@@ -70,9 +74,24 @@ def test_tables(tmp_path):
     assert js["end_time_s"] == 0.8 and js["rows"][1]["front_plateau"] is True
 
 
-def test_figure_writes(tmp_path):
-    bp.figure([dict(r) for r in ROWS], tmp_path / "p.png", title="synthetic")
-    assert (tmp_path / "p.png").stat().st_size > 1000
+def test_figure_draws_each_solvers_runs_and_the_fronts(tmp_path):
+    with kept_figures() as figs:
+        bp.figure([dict(r) for r in ROWS], tmp_path / "p.png", title="synthetic")
+        (fig,) = figs
+        plateau, gap = fig.axes
+        assert "plateau" in plateau.get_ylabel() and "gap" in gap.get_ylabel()
+        for ax, front in ((plateau, [(10.0, 24.0), (20.0, 4.0), (30.0, 2.0)]),
+                          (gap, [(10.0, 1.37), (20.0, 0.41), (50.0, 0.40)])):
+            lines = {ln.get_label(): ln for ln in ax.get_lines()}
+            # the failed run and the one without a finite error are not drawn
+            assert list(lines["scourFoam"].get_xdata()) == [50.0, 20.0, 120.0, 30.0]
+            assert list(lines["DPMFoam"].get_xdata()) == [10.0, 25.0]
+            step = lines["Pareto front"]
+            np.testing.assert_allclose(np.column_stack([step.get_xdata(), step.get_ydata()]),
+                                       front)
+        assert [abs(y) for y in plateau.get_lines()[0].get_ydata()] == \
+            pytest.approx([3.9, 4.0, 3.9, 2.0])
+    assert_figure_png(tmp_path / "p.png", (2 * 6.2, 4.8), 120, colours=(TAB_BLUE, TAB_RED))
 
 
 def test_settings_vary_one_thing_at_a_time():

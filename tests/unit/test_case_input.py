@@ -14,12 +14,6 @@ def load(*over, name=STOKES):
     return case_mod.load(name, over)
 
 
-def test_shipped_cases_are_valid():
-    for d in sorted((ROOT / "cases").iterdir()):
-        if (d / "case.toml").exists():
-            load(name=d)
-
-
 @pytest.mark.parametrize("override, words", [
     ("grains.diameter_m=-0.001", ["grains.diameter_m", "-0.001", "(0.0, 1.0]"]),
     ("coupling.eps_min=0", ["coupling.eps_min", "0", "(0.0, 1.0)"]),

@@ -1,30 +1,19 @@
 """Pile mesh (scour/case/pile_mesh.py, scour/foam/block_mesh.py) and channel inflow profile
 (scour/foam/inflow_profile.py).
 
-Fast checks of the formulas and the refusals, then one small real mesh through
-blockMesh + checkMesh (+ the inflow written on its inlet, read back by OpenFOAM).
+Fast checks of the formulas and the refusals; the small real mesh through blockMesh +
+checkMesh is in tests/integration/test_foam_tools.py.
 """
 import math
 import re
-import subprocess
 
 import numpy as np
 import pytest
 
+from common_cases import D, H, V, small_mesh
 from scour.case import pile_mesh as mp
 from scour.foam import block_mesh
 from scour.foam import inflow_profile as ip
-
-D, H, V = 0.536, 0.54, 0.326
-
-
-def small_mesh(**kw):
-    """10 D x 6 D channel, pile 3 D from the inlet, 32 cells around: ~4k cells."""
-    args = dict(D_m=D, x_m=3 * D, L_m=10 * D, W_m=6 * D, H_m=H, n_perimeter=32,
-                n_radial=6, radial_grading=4.0, nz=6, z_grading=5.0,
-                n_upstream=5, n_downstream=10, n_side=5)
-    args.update(kw)
-    return mp.PileMesh(**args)
 
 
 # ---- counts, gradings, resolution ----------------------------------------------------
@@ -165,87 +154,3 @@ def test_nonuniform_list_text():
     s = ip.nonuniform_list([[1.0, 0.0, 0.0], [0.5, 0.0, 0.0]])
     assert s.startswith("nonuniform List<vector>\n2\n(\n(1.0 0.0 0.0)\n(0.5 0.0 0.0)\n)")
     assert ip.nonuniform_list([0.1, 0.2]).startswith("nonuniform List<scalar>\n2\n(\n0.1\n0.2\n)")
-
-
-# ---- a real mesh ----------------------------------------------------------------------------
-_SYSTEM = {
-    "controlDict": "application blockMesh; startFrom startTime; startTime 0; stopAt endTime; "
-                   "endTime 1; deltaT 1; writeControl timeStep; writeInterval 1; "
-                   "writeFormat ascii; writePrecision 12; writeCompression off; "
-                   "timeFormat general; timePrecision 6;",
-    "fvSchemes": "ddtSchemes { default Euler; } gradSchemes { default Gauss linear; } "
-                 "divSchemes { default none; } "
-                 "laplacianSchemes { default Gauss linear corrected; } "
-                 "interpolationSchemes { default linear; } snGradSchemes { default corrected; }",
-    "fvSolution": "",
-}
-
-_U = """FoamFile { version 2.0; format ascii; class volVectorField; location "0"; object U; }
-dimensions [0 1 -1 0 0 0 0];
-internalField uniform (0 0 0);
-boundaryField
-{
-    inlet  { type fixedValue; #include "include/inletU" }
-    outlet { type zeroGradient; }
-    sides  { type symmetry; }
-    top    { type symmetry; }
-    bed    { type noSlip; }
-    pile   { type noSlip; }
-}
-"""
-
-
-def _foam(cmd, case):
-    from scour.launch.environment import foam_env
-    r = subprocess.run(["bash", "-c", cmd], cwd=case, env=foam_env(), capture_output=True,
-                       text=True, timeout=60)
-    assert r.returncode == 0, f"{cmd} failed:\n{r.stdout[-3000:]}\n{r.stderr[-2000:]}"
-    return r.stdout
-
-
-def test_blockmesh_checkmesh_and_inlet_profile(tmp_path):
-    pm = small_mesh()
-    case = tmp_path / "pile"
-    path = block_mesh.write_block_mesh_dict(pm, case)
-    assert path == case / "system" / "blockMeshDict"
-    for name, body in _SYSTEM.items():
-        (case / "system" / name).write_text(
-            f"FoamFile {{ version 2.0; format ascii; class dictionary; object {name}; }}\n{body}\n")
-    _foam("blockMesh", case)
-    out = _foam("checkMesh", case)
-    assert "Mesh OK." in out
-    assert int(re.search(r"^\s*cells:\s+(\d+)", out, re.M).group(1)) == mp.cell_count(pm)
-    assert int(re.search(r"hexahedra:\s+(\d+)", out).group(1)) == mp.cell_count(pm)
-    assert float(re.search(r"non-orthogonality Max: ([\d.eE+-]+)", out).group(1)) < 50.0
-
-    bnd = ip.read_boundary(case / "constant/polyMesh")
-    assert list(bnd) == list(mp.PATCH_NAMES)
-    assert {n: t for n, (t, _, _) in bnd.items()} == {
-        "inlet": "patch", "outlet": "patch", "sides": "symmetry", "bed": "wall",
-        "top": "symmetry", "pile": "wall"}
-    q = pm.n_perimeter // 4
-    assert bnd["pile"][2] == pm.n_perimeter * pm.nz
-    assert bnd["inlet"][2] == (2 * pm.n_side + q) * pm.nz
-
-    # first-cell sizes against the mesh points
-    pts = ip.read_points(case / "constant/polyMesh")
-    fc = mp.first_cell_heights(pm)
-    zs = np.unique(np.round(pts[:, 2], 10))
-    assert math.isclose(zs[1], fc["bed_m"], rel_tol=1e-6)
-    bed = pts[np.abs(pts[:, 2]) < 1e-12]
-    dx, dy = bed[:, 0] - pm.x_m, bed[:, 1] - pm.y_m
-    r = np.hypot(dx, dy) - pm.R_m
-    theta = np.degrees(np.arctan2(dy, dx))
-    for ang, key in ((0.0, "pile_min_m"), (180.0, "pile_min_m"), (45.0, "pile_max_m")):
-        on = (np.abs((theta - ang + 180) % 360 - 180) < 1e-6) & (r > 1e-9)
-        assert math.isclose(r[on].min(), fc[key], rel_tol=1e-6), key
-
-    # the inflow on the inlet faces, read by OpenFOAM: flux = V W H
-    prof = ip.LogLawInflow(V, H)
-    paths = ip.write_inlet_values(case, prof)
-    assert set(paths) == {"U", "k", "omega", "nut"}
-    (case / "0" / "U").write_text(_U)
-    out = _foam("postProcess -func 'patchIntegrate(name=inlet,U)' -time 0", case)
-    flux = re.search(r"areaIntegrate\(inlet\) of U = \(([^ ]+) ", out)
-    assert flux, out[-2000:]
-    assert abs(float(flux.group(1)) - V * pm.W_m * H) < 1e-6 * V * pm.W_m * H

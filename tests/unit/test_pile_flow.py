@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from figure_checks import TAB_BLUE, assert_figure_png, kept_figures
 from postproc import pile_flow as pf
 from scour import case as case_mod
 
@@ -184,7 +185,7 @@ def test_profile_lines():
     assert lines["side-_z10cm"][-1, 1] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_figures_render(tmp_path):
+def test_figures_draw_what_they_are_given(tmp_path):
     centres, _ = _bed((33, 17))
     dx, dy = G.L / 32, G.W / 16
     polys = [np.array([[x - dx / 2, y - dy / 2], [x + dx / 2, y - dy / 2],
@@ -193,12 +194,32 @@ def test_figures_render(tmp_path):
     amp = 1.0 + np.exp(-pf.polar(centres[:, 0], centres[:, 1], G)[0])
     am = pf.amplification_max(centres, amp, G)
     sep = {"from_axis_over_D": 1.1}
-    pf.figure_bed_shear({"centres": centres, "polygons": polys}, amp, G, am, sep,
-                        [1.0, 1.5, 2.8], [1.0, -0.2, 0.5], tmp_path / "b.png", "t")
     xd = np.linspace(-4, 8, 50)
     lines = {"symmetry_z5cm": {"x_over_D": xd, "Ux_over_V": np.ones(50), "z_m": 0.05},
              "side+_z5cm": {"y_over_D": np.linspace(0.5, 4, 9), "Ux_over_V": np.ones(9),
                             "z_m": 0.05}}
-    pf.figure_profiles(lines, G, tmp_path / "p.png", "t")
-    assert (tmp_path / "b.png").stat().st_size > 1000
-    assert (tmp_path / "p.png").stat().st_size > 1000
+    with kept_figures() as figs:
+        pf.figure_bed_shear({"centres": centres, "polygons": polys}, amp, G, am, sep,
+                            [1.0, 1.5, 2.8], [1.0, -0.2, 0.5], tmp_path / "b.png", "t")
+        pf.figure_profiles(lines, G, tmp_path / "p.png", "t")
+        shear, prof = figs
+        # the map: faces coloured by their amplification, its maximum marked
+        (faces,) = shear.axes[0].collections
+        shown = np.asarray(faces.get_array())
+        assert len(shown) > 100 and np.isin(shown, amp).all()
+        assert shown.max() == pytest.approx(am["max"])
+        marks = {ln.get_label(): ln for ln in shear.axes[0].get_lines()}
+        (mx,) = [ln for k, ln in marks.items() if k.startswith("max")]
+        assert list(mx.get_xdata()) == [pytest.approx(am["x_over_D"])]
+        cl = shear.axes[1].get_lines()[0]      # then the zero line and the separation
+        y = np.asarray(cl.get_ydata())
+        assert list(y[np.isfinite(y)]) == [1.0, -0.2, 0.5]
+        # the profiles: each line on its panel with its own data
+        sym = prof.axes[0].get_lines()[0]
+        x = np.asarray(sym.get_xdata())
+        np.testing.assert_allclose(x[np.isfinite(x)], xd)
+        side = prof.axes[1].get_lines()[0]
+        assert side.get_label() == "z = 0.05 m, +y side"
+        np.testing.assert_allclose(side.get_xdata(), lines["side+_z5cm"]["y_over_D"])
+    assert_figure_png(tmp_path / "b.png", (9, 9), 120, min_colours=64)
+    assert_figure_png(tmp_path / "p.png", (9, 7), 120, colours=(TAB_BLUE,))

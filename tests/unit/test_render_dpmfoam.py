@@ -1,23 +1,14 @@
 """The DPMFoam case carries our case's box, mesh, fluid, sphere and time step, with the
-fluid fraction forced to 1; the bench reads DPMFoam's log and positions back."""
+fluid fraction forced to 1; the bench reads DPMFoam's log and positions back (10 real
+DPMFoam steps: tests/integration/test_foam_tools.py)."""
 import math
-import shutil
-import subprocess
-from pathlib import Path
 
 import numpy as np
-import pytest
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
+from common_cases import e4
 from scour.bench import settling as bench_settling
 from scour.foam import render_dpmfoam
-from scour.validate import settling as validate_settling
-from scour import case as case_mod
-from conftest import ROOT
-
-
-def e4(*extra):
-    return case_mod.load(validate_settling.CASE_DIR, validate_settling.overrides("E4") + list(extra))
 
 
 def parsed(path):
@@ -100,26 +91,3 @@ def test_trajectory_anchored_on_positions(tmp_path):
     assert list(tr["t_s"]) == [0, 0.0005, 0.001]
     assert math.isclose(tr["z_m"][-1], 0.0999985, rel_tol=1e-12)
     assert tr["z_m"][0] == 0.1 and tr["anchors"] == 1
-
-
-def test_dpmfoam_runs_ten_steps(tmp_path):
-    """blockMesh and 10 DPMFoam steps (about 1 s): the case is accepted and the bench
-    reads a falling sphere back from the log."""
-    env_file = ROOT / "build" / "foam_env.sh"
-    if not (Path(bench_settling.DPMFOAM).exists() and env_file.exists()):
-        pytest.skip("DPMFoam or build/foam_env.sh missing")
-    from scour.launch import environment as run_mod
-    c = e4()
-    info = render_dpmfoam.write_case(c, tmp_path, end_time_s=10 * c.coupling.dt_fluid_s,
-                                     write_interval_s=5 * c.coupling.dt_fluid_s)
-    env = run_mod.foam_env()
-    for tool in ("blockMesh", bench_settling.DPMFOAM):
-        p = subprocess.run([tool, "-case", str(tmp_path)], env=env, capture_output=True,
-                           text=True, timeout=120)
-        (tmp_path / f"log.{Path(tool).name}").write_text(p.stdout + p.stderr)
-        assert p.returncode == 0, p.stdout[-2000:]
-    tr = bench_settling.dpmfoam_trajectory(tmp_path, info["start_m"])
-    assert len(tr["t_s"]) == 11 and tr["anchors"] == 2
-    assert np.all(np.diff(tr["w_m_s"]) < 0)          # accelerating downward from rest
-    assert tr["anchor_max_abs_m"] < 1e-6             # integrated z agrees with DPMFoam's
-    shutil.rmtree(tmp_path)

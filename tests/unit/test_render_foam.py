@@ -26,7 +26,9 @@ def test_wall_and_history_options_reach_the_solver(tmp_path):
     render_foam.write_case(c, tmp_path)
     cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
     assert cp["wallLubricationModel"] == "Brenner"
-    assert float(cp["wallLubricationRange"]) == 5.0
+    # the range is the case's (a declared calibration: cases/tencate2002/validation/README.md)
+    assert c.coupling.wall_lubrication_range > 0
+    assert float(cp["wallLubricationRange"]) == c.coupling.wall_lubrication_range
     assert cp["wallTangential"] == "Faxen"
     assert float(cp["rhoParticle"]) == c.grains.rho_kg_m3   # the wall damping's cap
     assert cp["historyForce"] == "MeiAdrian"

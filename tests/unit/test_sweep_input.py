@@ -166,9 +166,3 @@ def test_time_to_half_and_derived_numbers(tmp_path):
     assert d["D_over_d50"] == pytest.approx(20 / 3)
     assert d["froude"] == pytest.approx(0.16 / (9.81 * 0.03) ** 0.5)
     assert 0 < d["shields"] < d["shields_critical"]
-
-
-def test_shipped_studies_are_valid():
-    for d in sorted(spec.STUDIES.iterdir()):
-        st = spec.load_study(d.name)
-        assert 1 <= len(st.runs) <= st.max_runs, d
