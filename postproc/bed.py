@@ -99,6 +99,8 @@ import numpy as np
 
 from scour.atomic import write_json, write_text
 
+from .plots import pyplot, save_fig, tmp_beside
+
 #: Bed surface: solid fraction at the surface (a third of a poured random packing's ~0.6).
 PHI_THRESHOLD = 0.2
 #: Nominal column width over d50.
@@ -799,19 +801,9 @@ def write_history_csv(path, rows) -> None:
     write_text(path, "\n".join(lines) + "\n")
 
 
-def _tmp(path: Path) -> Path:
-    return path.with_name(f".{path.stem}.tmp{path.suffix}")
-
-
 def _save_mesh(mesh, path: Path) -> None:
-    tmp = _tmp(path)
+    tmp = tmp_beside(path)
     mesh.save(str(tmp))
-    os.replace(tmp, path)
-
-
-def _save_fig(fig, path: Path) -> None:
-    tmp = _tmp(path)
-    fig.savefig(tmp, dpi=120, format="png")
     os.replace(tmp, path)
 
 
@@ -848,15 +840,8 @@ def grains_vtk(grains: dict):
     return cloud
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
 def figure_bed_change(path, grid: Grid, pile: Pile, dz, metrics: dict, title: str = "") -> None:
-    plt = _plt()
+    plt = pyplot()
     from matplotlib.patches import Circle
     X, Y = grid.centres()
     d = np.ma.masked_invalid(np.asarray(dz, float))
@@ -886,13 +871,13 @@ def figure_bed_change(path, grid: Grid, pile: Pile, dz, metrics: dict, title: st
            title=title or f"bed change at t = {metrics['time_s']:g} s")
     ax.legend(fontsize=8, loc="upper right")
     fig.tight_layout()
-    _save_fig(fig, Path(path))
+    save_fig(fig, path)
     plt.close(fig)
 
 
 def figure_profiles(path, pile: Pile, prof: dict, prof0: dict | None, level, t_s: float,
                     title: str = "") -> None:
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(9, 7))
     spans = {"centreline": (pile.x_m, "x (m), from the inlet, at y = W/2"),
              "transverse": (pile.y_m, "y (m), at x = pile axis")}
@@ -910,12 +895,12 @@ def figure_profiles(path, pile: Pile, prof: dict, prof0: dict | None, level, t_s
         ax.legend(fontsize=8)
     fig.suptitle(title or f"bed profiles at t = {t_s:g} s")
     fig.tight_layout()
-    _save_fig(fig, Path(path))
+    save_fig(fig, path)
     plt.close(fig)
 
 
 def figure_history(path, rows, title: str = "") -> None:
-    plt = _plt()
+    plt = pyplot()
     a = np.array(rows, float).reshape(-1, len(HISTORY_COLUMNS))
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for k, name in enumerate(HISTORY_COLUMNS[1:], start=1):
@@ -926,7 +911,7 @@ def figure_history(path, rows, title: str = "") -> None:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    _save_fig(fig, Path(path))
+    save_fig(fig, path)
     plt.close(fig)
 
 

@@ -39,6 +39,7 @@ from scour import tables
 from scour.atomic import write_text
 
 from . import bed, equilibrium
+from .plots import pyplot, save_fig
 
 G_M_S2 = 9.81
 DERIVED = ("d50_m", "pile_diameter_m", "velocity_m_s", "water_depth_m", "shields",
@@ -159,8 +160,7 @@ def equilibrium_S_over_D(row: dict, refs=equilibrium.KNOWN) -> dict:
 
 # ==== plots ==========================================================================
 def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
-    from .bed import _plt, _save_fig
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(11.5, 5))
     groups = {}
     for r in rows:
@@ -196,7 +196,7 @@ def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
-    _save_fig(fig, Path(path))
+    save_fig(fig, path)
     plt.close(fig)
 
 
