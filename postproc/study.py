@@ -8,7 +8,7 @@ OUT/results.csv, one row per run (SI units):
     scour_depth_initial_m, t50_growth_s, simulated_s,
     wall_s, run_wall_s, attempts, error
   max_scour_*      the largest maximum scour depth of any snapshot, and where and when
-                   (postproc/bed.py: deepest column within 3 D of the pile)
+                   (postproc/bed/measures.py: deepest column within 3 D of the pile)
   scour_depth_end  the maximum scour depth at the last snapshot (metrics.json)
   t50_s            first time the history's maximum scour depth reaches half of
                    scour_depth_end (linear between snapshots; bed/scour_history.csv).
@@ -179,7 +179,7 @@ def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
             ax.plot([r[key] for r in done],
                     [r["max_scour_depth_m"] / r["pile_diameter_m"] for r in done], "^",
                     color=colour, mfc="none", label=f"{label}: simulated, largest")
-        # the deepest column of a flat bed reads 0.65 d50 (postproc/bed.py): below it,
+        # the deepest column of a flat bed reads 0.65 d50 (postproc/bed/surface.py): below it,
         # a "scour depth" is the bed's own roughness
         ax.plot(x, [0.65 * r["d50_m"] / r["pile_diameter_m"] for r in rs], "-", color=colour,
                 lw=3, alpha=0.25, label=f"{label}: flat-bed roughness 0.65 d50")
@@ -202,7 +202,7 @@ def plot_vs(path, rows: list, key: str, others: list, refs) -> None:
 
 # ==== bed profiles on one grid =======================================================
 def common_grid(cases: list) -> bed.Grid:
-    """The bed grid (postproc/bed.py Grid.from_case) of the coarsest run, over the bed
+    """The bed grid (postproc/bed/geometry.py Grid.from_case) of the coarsest run, over the bed
     region all runs share: every run's surface is computed on these columns."""
     ds = [bed.case_dict(c) for c in cases]
     c = json.loads(json.dumps(max(ds, key=lambda d: d["grains"]["diameter_m"])))
