@@ -43,6 +43,8 @@ import numpy as np
 from scour import case as case_mod
 from scour.atomic import write_json, write_text
 
+from .plots import pyplot
+
 #: Heights of the paper's velocity profiles (m above the bed).
 PROFILE_HEIGHTS_M = (0.05, 0.10)
 #: Undisturbed upstream strip for tau_inf: x from inlet + a*D to axis - b*D.
@@ -450,15 +452,8 @@ def _gapped(x, y, gap: float):
     return np.insert(x, cut, np.nan), np.insert(y, cut, np.nan)
 
 
-def _plt():
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt
-
-
 def figure_profiles(lines: dict, g: Geometry, path, title: str = "") -> None:
-    plt = _plt()
+    plt = pyplot()
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 7))
     for name, ln in lines.items():
         if name.startswith("symmetry"):
@@ -484,7 +479,7 @@ def figure_profiles(lines: dict, g: Geometry, path, title: str = "") -> None:
 
 def figure_bed_shear(faces: dict, amp, g: Geometry, amax: dict, sep: dict, cl_x, cl_amp,
                      path, title: str = "") -> None:
-    plt = _plt()
+    plt = pyplot()
     from matplotlib.collections import PolyCollection
     (xa, xb), (ya, yb) = MAP_WINDOW
     c = faces["centres"]

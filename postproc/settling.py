@@ -19,6 +19,8 @@ import numpy as np
 
 from scour.atomic import write_text
 
+from .plots import pyplot
+
 DATA = Path(__file__).resolve().parent.parent / "cases" / "tencate2002" / "validation" / "data"
 
 
@@ -98,9 +100,7 @@ def write_csv(traj: dict, path: Path) -> None:
 
 def figure(trajs: dict, case: str, path: Path, title: str = "") -> None:
     """Gap/d and w against t: the simulations in trajs (label -> traj) and the experiment."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     exp_traj, exp_vel = experiment(case)
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
     for label, tr in trajs.items():

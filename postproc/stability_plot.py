@@ -7,6 +7,8 @@ from pathlib import Path
 
 from scour import tables
 
+from .plots import pyplot
+
 COLOURS = {"bounded": "tab:green", "blew-up-detected": "tab:red", "unbounded": "tab:orange",
            "failed-other": "tab:purple", "silent-NaN": "black", "hung": "tab:brown",
            "refused": "tab:gray"}
@@ -21,9 +23,7 @@ PANELS = [("dt_dem_over_dt_crit", "dt_fluid_over_tau_p", 1.0, 1.0),
 
 
 def plot(rows: list, path: Path) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(11, 9))
     for ax, (kx, ky, lx, ly) in zip(axes.flat, PANELS):
         for r in rows:
