@@ -34,6 +34,7 @@ import math
 import time
 from pathlib import Path
 
+from postproc import plots
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.errors import CaseError
@@ -165,9 +166,7 @@ def figure(rows: list, path: Path, title: str = "") -> None:
     """Two panels, |plateau error| and gap RMS against wall time (log x and y); blue = ours,
     red = DPMFoam; each run labelled, the front over both solvers drawn as a step line
     and its runs ringed."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     ok = [r for r in rows if not r.get("failed")]
     panels = [("plateau", "|plateau speed error| vs measured maximum (%)", 100.0),
               ("gap", "gap RMS error (d)", 1.0)]

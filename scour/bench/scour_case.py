@@ -50,6 +50,7 @@ from pathlib import Path
 
 import numpy as np
 
+from postproc import plots
 from scour import case as case_mod
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
@@ -281,9 +282,7 @@ def write_tables(rows: list, out: Path, end_s: float, case: str) -> None:
 
 
 def figure(rows: list, path: Path, title: str) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     ok = [r for r in rows if not r.get("failed") and r.get("bed_rms_d50") is not None]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
     panels = [("max_scour", "|max scour depth - reference| / reference (%)", 100.0),

@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from postproc import settling
+from postproc import plots, settling
 from scour import case as case_mod
 from scour.core import tables
 from scour.core.atomic import write_json, write_text
@@ -357,9 +357,7 @@ def write_tables(rows: list, out: Path) -> None:
 def figure(rows: list, path: Path) -> None:
     """Wall time (x, log) against plateau error (y): one panel per case, one marker
     per solver and setting."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plots.pyplot()
     rows = [r for r in rows if not r.get("failed")]
     cases = sorted({r["case"] for r in rows}, key=lambda c: (c != "E4", c))
     fig, axes = plt.subplots(1, len(cases), figsize=(5.2 * len(cases), 4.2), squeeze=False)

@@ -29,7 +29,7 @@ LAYERS = {
     "scour.__main__": 8,
 }
 # What YADE's side may use of the project (it runs on Debian's Python with YADE only).
-YADE_MAY_IMPORT = ("scour.core", "scour.case", "postproc.bed")
+YADE_MAY_IMPORT = ("scour.core", "scour.case", "postproc.bed", "postproc.plots")
 
 
 def module_name(path: Path) -> str:
