@@ -21,7 +21,7 @@ of the maximum scour and of the hole volume), spread() the unfrozen beds' spread
 The fluid step cannot go up: the demo's 5e-3 s is at the Courant guard's limit (5.4e-3 s),
 nor the DEM step: 5e-4 s is 0.65 of the critical step (scour/case/guards.py refuses above).
 
-Errors, against the reference run's last bed (postproc/bed.py surfaces on the case's bed
+Errors, against the reference run's last bed (postproc/bed/ surfaces on the case's bed
 grid, 2 d50 columns):
     max_scour_rel_error   (S - S_ref) / S_ref, S the maximum scour depth below the
                           initial far-field level

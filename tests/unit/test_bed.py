@@ -1,4 +1,4 @@
-"""Bed profiles (postproc/bed.py) on synthetic beds: no YADE, no OpenFOAM.
+"""Bed profiles (postproc/bed/) on synthetic beds: no YADE, no OpenFOAM.
 
 The synthetic bed is a random arrangement of d50 spheres at solid fraction 0.6: one
 centre uniformly at random in each cell of a cubic lattice (stratified sampling:
