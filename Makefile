@@ -26,4 +26,4 @@ demo: build
 	$(PY) -m scour run $(DEMO) --out $(OUT)
 
 clean:
-	rm -rf build runs
+	rm -rf build runs foam_coupling/src/*/lnInclude

@@ -3,7 +3,10 @@
 # packages (which ship no headers and no wmake tools), then build our apps.
 #
 #   tools/build_foam.sh            full (idempotent) build; done steps are skipped
-#   tools/build_foam.sh solvers    only (re)build foam_coupling/solvers/*/
+#   tools/build_foam.sh solvers    only (re)build our code: the libraries
+#                                  foam_coupling/src/*/, then the solvers
+#                                  foam_coupling/solvers/*/ and the utilities
+#                                  foam_coupling/applications/*/
 #
 # Everything lands in <repo>/build/ (git-ignored):
 #   build/src/OpenFOAM-v1912/   `apt-get source openfoam` (cached) + lnInclude dirs
@@ -11,8 +14,10 @@
 #                               objects of out-of-tree code sent to build/obj/
 #   build/foam_env.sh           source this to use wmake against /usr/lib
 #   build/pstream-split/        libPstream.so with foam_coupling/pstream/colour1-split.patch
-#   build/bin/, build/lib/      FOAM_USER_APPBIN / FOAM_USER_LIBBIN
+#   build/bin/, build/lib/      FOAM_USER_APPBIN / FOAM_USER_LIBBIN (libyadeCoupling.so)
 #   build/obj/                  object files (mirrors the absolute source path)
+# The one thing written next to the sources: a library's lnInclude/ (links to
+# its headers, as wmake makes for every OpenFOAM library; git-ignored).
 set -euo pipefail
 
 REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd -P)"
@@ -31,7 +36,7 @@ since() { awk -v a="$1" -v b="$(now)" 'BEGIN{printf "%.1fs", b-a}'; }
 mode="${1:-all}"
 case "$mode" in
     all|solvers) ;;
-    -h|--help|help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help|help) sed -n '2,21p' "$0"; exit 0 ;;
     *) die "unknown argument '$mode' (use: solvers)" ;;
 esac
 
@@ -314,37 +319,59 @@ build_pstream() {
 }
 
 # ---------------------------------------------------------------------------
-# 4. Our applications: foam_coupling/solvers/*/ (Make/files + Make/options)
+# 4. Our code, each a folder with Make/files + Make/options:
+#    libraries foam_coupling/src/*/ first (libyadeCoupling), then what links
+#    them, the solvers foam_coupling/solvers/*/ and the utilities
+#    foam_coupling/applications/*/. wmake is incremental: a rerun is quick.
 # ---------------------------------------------------------------------------
-build_solvers() {
-    local d name n=0 failed=()
-    for d in "$REPO"/foam_coupling/solvers/*/; do
+_wmake_in() {  # DIR TARGET LOG (the caller sends the output to LOG)
+    ( cd "$1" && FOAM_APPBIN="$FOAM_USER_APPBIN" wmake -j"$NPROCS" $2 ) && return
+    # A header the sources no longer include (a renamed or removed stage file)
+    # stays in wmake's .dep files: "No rule to make target". Start that
+    # folder's objects afresh, once.
+    grep -q "No rule to make target" "$3" || return 1
+    echo "[build] stale dependencies: wclean $1 and again"
+    ( cd "$1" && wclean ) && ( cd "$1" && FOAM_APPBIN="$FOAM_USER_APPBIN" wmake -j"$NPROCS" $2 )
+}
+
+# wmake_each KIND TARGET DIR...: wmake TARGET in each DIR that has a Make/
+wmake_each() {
+    local kind=$1 target=$2 d name failed=()
+    shift 2
+    for d in "$@"; do
         [ -f "$d/Make/files" ] && [ -f "$d/Make/options" ] || continue
         name="$(basename "$d")"
-        n=$((n + 1))
         local t; t=$(now)
-        log "solver: wmake $name"
-        # FOAM_APPBIN is /usr/bin: never let an EXE = $(FOAM_APPBIN)/... land there
-        if ( cd "$d" && FOAM_APPBIN="$FOAM_USER_APPBIN" wmake -j"$NPROCS" ) \
-               > "$BUILD/solver-$name.log" 2>&1; then
-            log "solver: $name ok ($(since "$t")) log: build/solver-$name.log"
+        log "$kind: wmake${target:+ $target} $name"
+        # FOAM_APPBIN is /usr/bin: never let an EXE = $(FOAM_APPBIN)/... land
+        # there (our libraries say LIB = $(FOAM_USER_LIBBIN)/...)
+        local logfile="$BUILD/$kind-$name.log"
+        if _wmake_in "$d" "$target" "$logfile" > "$logfile" 2>&1; then
+            log "$kind: $name ok ($(since "$t")) log: build/$kind-$name.log"
         else
-            tail -40 "$BUILD/solver-$name.log" >&2
-            log "solver: $name FAILED (see build/solver-$name.log)"
+            tail -40 "$BUILD/$kind-$name.log" >&2
+            log "$kind: $name FAILED (see build/$kind-$name.log)"
             failed+=("$name")
         fi
     done
-    [ "$n" -gt 0 ] || log "solver: none found under foam_coupling/solvers/*/Make/{files,options}"
     [ "${#failed[@]}" -eq 0 ] || die "failed to build: ${failed[*]}"
+}
+
+build_ours() {
+    local src="$REPO/foam_coupling"
+    wmake_each library libso "$src"/src/*/
+    wmake_each solver "" "$src"/solvers/*/
+    wmake_each utility "" "$src"/applications/*/
+    [ -x "$FOAM_USER_APPBIN/scourFoam" ] || die "scourFoam was not built"
 }
 
 summary() {
     log "env:         source $ENVFILE"
     local f
-    for f in "$BUILD"/bin/*; do
-        [ -x "$f" ] && log "solver bin:  $f"
+    for f in "$BUILD"/bin/* "$BUILD"/lib/*.so; do
+        [ -f "$f" ] && log "built:       $f"
     done
-    [ -n "$(ls "$BUILD/bin" 2>/dev/null)" ] || log "solver bin:  (none yet) $BUILD/bin/"
+    [ -n "$(ls "$BUILD/bin" 2>/dev/null)" ] || log "built:       (nothing yet) $BUILD/bin/"
     log "pstream:     $PSTREAM_OUT/libPstream.so (fluid ranks: -x LD_LIBRARY_PATH=$PSTREAM_OUT:\$LD_LIBRARY_PATH)"
 }
 
@@ -354,7 +381,7 @@ if [ "$mode" = solvers ]; then
         || die "no environment yet: run tools/build_foam.sh once without arguments"
     write_env
     load_env
-    build_solvers
+    build_ours
 else
     command -v dpkg-source >/dev/null || die "dpkg-source missing (install dpkg-dev)"
     [ -d /usr/share/openfoam/etc ] || die "Debian openfoam not installed (tools/install_system.sh)"
@@ -365,7 +392,7 @@ else
     build_tools
     make_lninclude
     build_pstream
-    build_solvers
+    build_ours
 fi
 summary
 log "total $(since "$T0")"
