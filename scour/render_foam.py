@@ -103,7 +103,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
 
     # ---- system -----------------------------------------------------------
     _write(fluid_dir / "system/controlDict", {
-        "application": "scourFoam",
+        "application": "scourFoam" if coupled else "scourFluidFoam",
         "startFrom": "startTime",
         "startTime": 0,
         "stopAt": "endTime",

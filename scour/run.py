@@ -58,8 +58,8 @@ def foam_env() -> dict:
     return dict(_foam_env_cache)
 
 
-def solver_binary() -> Path:
-    exe = BUILD / "bin" / "scourFoam"
+def solver_binary(name: str = "scourFoam") -> Path:
+    exe = BUILD / "bin" / name
     if not exe.exists():
         raise RunError(f"{exe} is missing: run `make build`")
     return exe
@@ -226,7 +226,7 @@ def fluid_only_command(case: case_mod.Case, run_dir: Path) -> list:
     colour-1 split library is not put on the path.
     """
     K = case.run.fluid_ranks
-    solver = [str(solver_binary()), "-case", str(run_dir / "fluid")]
+    solver = [str(solver_binary("scourFluidFoam")), "-case", str(run_dir / "fluid")]
     if K == 1:
         return solver
     return ["mpiexec", "--oversubscribe", "-n", str(K)] + solver + ["-parallel"]

@@ -14,11 +14,11 @@ def _record(d):
 def test_one_rank_runs_the_solver_alone(run_case):
     d = run_case("rigid-pile", "run.end_time_s=0.03", "run.write_interval_s=0.03")
     cmd = _record(d)["command"]
-    assert cmd[0].endswith("/scourFoam"), cmd
+    assert cmd[0].endswith("/scourFluidFoam"), cmd
     assert not any("mpiexec" in a or "python" in a or "yade" in a for a in cmd), cmd
     assert not (d / "yade").exists() and not (d / "log.yade").exists()
     log = (d / "log.scourFoam").read_text()
-    assert "Coupling: off" in log
+    assert "Coupling:" not in log   # the fluid-only solver has no coupling
     assert "Selecting RAS turbulence model kOmegaSST" in log
     assert "End" in log.splitlines()[-2:] or log.rstrip().endswith("End")
     # the log-law inflow carries V W H through the inlet (fields written at 0.03 s)

@@ -1,18 +1,6 @@
-// State of the solver: every field, how it is read and written.
+// State of the coupled solver: the fluid's fields, then the grains' (eps, sources).
 
-Info<< "Reading field p (kinematic pressure, m2/s2)\n" << endl;
-volScalarField p
-(
-    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
-    mesh
-);
-
-Info<< "Reading field U (interstitial velocity, m/s)\n" << endl;
-volVectorField U
-(
-    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
-    mesh
-);
+#include "createFluidFields.H"
 
 // Fluid fraction eps: 1 until the first exchange maps the grains
 volScalarField alpha
@@ -24,11 +12,9 @@ volScalarField alpha
 );
 alpha.oldTime();
 
-// eps of the previous exchange: the exchange overwrites alpha before the time
-// step advances, and OpenFOAM would then store the new eps as the old one
-// (d(eps)/dt = 0). scourFoam.C puts this back as alpha.oldTime() after ++runTime.
-// A restart reads alpha (the eps the written step was solved with) and keeps it
-// as the previous value; a fresh start takes the first exchange's eps.
+// eps of the previous exchange (oldFluidFraction.H). A restart reads alpha (the
+// eps the written step was solved with) and keeps it as the previous value; a
+// fresh start takes the first exchange's eps.
 const bool alphaFromRestart =
     IOobject("alpha", runTime.timeName(), mesh, IOobject::MUST_READ)
    .typeHeaderOk<volScalarField>(true);
@@ -64,22 +50,7 @@ volVectorField DUDt
     zeroGradientFvPatchVectorField::typeName
 );
 
-#include "createPhi.H"
-
-// Viscosity (constant/transportProperties) and the turbulence model selected by
-// name in constant/turbulenceProperties: laminar, RAS (kOmegaSST) or LES (WALE).
-// The model sees the interstitial flux phi; its nuEff enters the momentum
-// equation weighted with the fluid fraction (UEqn.H).
-singlePhaseTransportModel laminarTransport(U, phi);
-autoPtr<incompressible::turbulenceModel> turbulence
-(
-    incompressible::turbulenceModel::New(U, phi, laminarTransport)
-);
-
+// eps on the faces and the superficial flux eps_f phi (the momentum equation's
+// convecting flux); the turbulence model's nuEff enters weighted with eps (UEqn.H)
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 surfaceScalarField alphaPhi("alphaPhi", alphaf*phi);
-
-label pRefCell = 0;
-scalar pRefValue = 0.0;
-setRefCell(p, piso.dict(), pRefCell, pRefValue);
-mesh.setFluxRequired(p.name());

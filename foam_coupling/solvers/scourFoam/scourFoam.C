@@ -1,4 +1,30 @@
 /*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2011-2016 OpenFOAM Foundation
+    Copyright (C) 2019 OpenCFD Ltd.
+    Modified (C) 2026 The scour project (derived from icoFoam and pisoFoam)
+-------------------------------------------------------------------------------
+License
+    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any later
+    version.
+
+    It is distributed in the hope that it will be useful, but WITHOUT ANY
+    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
+    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
+    details.
+
+    You should have received a copy of the GNU General Public License along
+    with it.  If not, see <http://www.gnu.org/licenses/>.
+
 Application
     scourFoam
 
@@ -11,7 +37,8 @@ Description
     pressure (gravity's hydrostatic part removed) and f the particle source:
 
         d(eps)/dt + div(eps U) = 0
-        d(eps U)/dt + div(eps U U) - div(eps nu grad U ...) = -eps grad p + f
+        d(eps U)/dt + div(eps U U) - div(eps nu_eff (grad U + dev2 grad U^T))
+            = -eps grad p + f
 
     f = -sum_i w_ic F_c,i/(rho_f V_c) is the reaction of the coupled forces
     (drag, added mass) of the grains mapped to cell c with weights w_ic.
@@ -24,15 +51,16 @@ Description
         alpha  fluid fraction eps             1
         fPart  explicit particle source       m/s2
         Kimp   implicit drag coefficient      1/s   (semiImplicit drag)
+        KUp    its particle-velocity part     m/s2  (semiImplicit drag)
+        DUDt   fluid acceleration             m/s2  (added mass)
         nut, k, omega  turbulence model fields (RAS/LES only)
 
     Turbulence: constant/turbulenceProperties selects laminar, RAS or LES by
     name; nu_eff = nu + nut multiplies eps in the viscous term.
 
-    Fluid-only runs (couplingProperties enabled false) start no MPI and no
-    YADE peer and solve the plain incompressible equations (eps = 1).
-
-    Settings: constant/couplingProperties (written by `scour run`).
+    Settings: constant/couplingProperties (written by `scour run`); the
+    coupling lives in libyadeCoupling (foam_coupling/src/yadeCoupling).
+    A case without grains runs scourFluidFoam instead.
 
 \*---------------------------------------------------------------------------*/
 
@@ -68,47 +96,26 @@ int main(int argc, char *argv[])
 
     clockTime stepClock;
 
-    while (true)
+    // Each step starts with the exchange, grains and fields both at t_k:
+    // receive the grains, map them to cells, return their forces, build the
+    // sources (S1-S6). YADE's terminate signal ends the loop, not endTime.
+    while (coupling.exchange())
     {
-        if (coupling.enabled())
-        {
-            // Exchange at the start of the step, grains and fields both at
-            // t_k: receive grains, map them to cells, return forces, build
-            // the sources. YADE's terminate signal ends the loop, not endTime.
-            #include "couplingExchange.H"
-            if (!running) break;
-            stepClock.timeIncrement();   // the solve starts after the exchange
-            ++runTime;
-            alpha.oldTime() == alphaPrev;
-        }
-        else if (!runTime.loop())
-        {
-            break;
-        }
+        stepClock.timeIncrement();   // the solve starts after the exchange
+        ++runTime;
+
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        #include "oldFluidFraction.H"
         #include "CourantNo.H"
 
-        if (coupling.enabled())
+        // Volume-averaged momentum predictor and PISO corrector
+        #include "UEqn.H"
+        while (piso.correct())
         {
-            // Volume-averaged momentum predictor and PISO corrector
-            #include "UEqn.H"
-            while (piso.correct())
-            {
-                #include "pEqn.H"
-            }
-
-            // Fluid acceleration DU/Dt for the added-mass force
-            #include "updateDUDt.H"
+            #include "pEqn.H"
         }
-        else
-        {
-            #include "UEqnFluidOnly.H"
-            while (piso.correct())
-            {
-                #include "pEqnFluidOnly.H"
-            }
-        }
+        #include "updateDUDt.H"
 
         laminarTransport.correct();
         turbulence->correct();
@@ -116,19 +123,8 @@ int main(int argc, char *argv[])
         #include "checkFields.H"
         const scalar tSolve = stepClock.timeIncrement();
 
-        runTime.write();
-        if (runTime.writeTime())
-        {
-            // Written last: a run killed while writing this time leaves no
-            // marker, so `scour run --resume` does not restart from it.
-            OFstream(runTime.timePath()/"write.complete")()
-                << runTime.timeName() << endl;
-        }
-
-        // Per-step wall clock of the fluid's own work (the exchange stages are
-        // timed in particleCoupling): read by `scour bench profile`
-        Info<< "Timing: solve " << tSolve << " s, write "
-            << stepClock.timeIncrement() << " s" << endl;
+        #include "writeFields.H"
+        #include "printTiming.H"
 
         runTime.printExecutionTime(Info);
     }

@@ -3,6 +3,7 @@
 // raises no floating-point trap, so this runs before anything compares a NaN.
 // The limit is controlDict's scourMaxVelocity (m/s; written by `scour run`
 // from the case's physical velocity scale, absent = no magnitude limit).
+// Both solvers say "scourFoam blow-up:", the words scour/run.py looks for.
 {
     const scalar Ulimit =
         runTime.controlDict().lookupOrDefault<scalar>("scourMaxVelocity", GREAT);

@@ -1,4 +1,4 @@
-// Fluid-only PISO pressure corrector: laplacian(rAU, p) = div(phiHbyA).
+// PISO pressure corrector of the plain fluid: laplacian(rAU, p) = div(phiHbyA).
 volScalarField rAU(1.0/UEqn.A());
 volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
 surfaceScalarField phiHbyA

@@ -1,5 +1,4 @@
-// Fluid-only momentum (no grains, eps = 1 everywhere): the plain incompressible
-// equations, so a scene without a DEM pays for no fluid-fraction terms.
+// Momentum of the plain incompressible fluid (no grains: no fluid-fraction terms)
 //   dU/dt + div(phi U) + div(R_eff) = -grad p
 fvVectorMatrix UEqn
 (

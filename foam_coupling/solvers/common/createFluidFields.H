@@ -1,0 +1,31 @@
+// The fluid's own state: p, U, the flux, viscosity and turbulence model.
+
+Info<< "Reading field p (kinematic pressure, m2/s2)\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U (interstitial velocity, m/s)\n" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+#include "createPhi.H"
+
+// Viscosity (constant/transportProperties) and the turbulence model selected by
+// name in constant/turbulenceProperties: laminar, RAS (kOmegaSST) or LES (WALE).
+// The model sees the interstitial flux phi.
+singlePhaseTransportModel laminarTransport(U, phi);
+autoPtr<incompressible::turbulenceModel> turbulence
+(
+    incompressible::turbulenceModel::New(U, phi, laminarTransport)
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, piso.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());

@@ -1,0 +1,5 @@
+// Per-step wall clock of the fluid's own work, read by `scour bench profile`.
+// tSolve: the equations; the write is what stepClock has counted since. The
+// exchange stages are timed in particleCoupling.
+Info<< "Timing: solve " << tSolve << " s, write "
+    << stepClock.timeIncrement() << " s" << endl;
