@@ -182,36 +182,38 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "transportModel": "Newtonian",
         "nu": _dimensioned("[0 2 -1 0 0 0 0]", f.nu_m2_s),
     })
-    _write(fluid_dir / "constant/couplingProperties", {
-        "enabled": "true" if coupled else "false",
-        "rhoFluid": repr(f.rho_kg_m3),
-        "nu": repr(f.nu_m2_s),
-        "g": _vec(run.gravity_m_s2),
-        "drag": c.drag,
-        "dragTreatment": c.drag_treatment,
-        "voidFraction": c.void_fraction,
-        "velocitySampling": c.velocity_sampling,
-        "kernelSigmaOverCell": repr(c.kernel_sigma_over_cell),
-        "kernelSigmaOverDiameter": repr(c.kernel_sigma_over_diameter),
-        "kernelReuseOverSigma": repr(c.kernel_reuse_over_sigma),
-        "epsMin": repr(c.eps_min),
-        "addedMassCoefficient": repr(c.added_mass_coefficient),
-        "pressureForce": "true" if c.pressure_force else "false",
-        "undisturbedCorrection": c.undisturbed_correction,
-        "historyLength": c.history_length,
-        "historyForce": c.history_force,
-        "historyAdvection": c.history_advection,
-        "wallLubricationRange": repr(c.wall_lubrication_range),
-        "wallLubricationModel": c.wall_lubrication_model,
-        "wallTangential": c.wall_tangential,
-        # caps the explicit wall damping at what one exchange can integrate
-        "rhoParticle": repr(case.grains.rho_kg_m3),
-        "rotationalDrag": "true" if c.rotational_drag else "false",
-        "forceExchange": c.force_exchange,
-        "terminateSignal": c.terminate_signal,
-        "checkMomentumBalance": "true" if c.check_momentum_balance else "false",
-        "displacementFlow": "true" if c.displacement_flow else "false",
-    })
+    if coupled:
+        # scourFoam's settings, a sub-dictionary per model (the names are its
+        # run-time selections); nu is transportProperties' alone
+        wall = ({"model": c.wall_lubrication_model,
+                 "range": repr(c.wall_lubrication_range),
+                 "tangential": c.wall_tangential}
+                if c.wall_lubrication_range > 0 else {"model": "none"})
+        _write(fluid_dir / "constant/couplingProperties", {
+            "rhoFluid": repr(f.rho_kg_m3),
+            # caps the explicit wall damping at what one exchange can integrate
+            "rhoParticle": repr(case.grains.rho_kg_m3),
+            "g": _vec(run.gravity_m_s2),
+            "addedMassCoefficient": repr(c.added_mass_coefficient),
+            "displacementFlow": "true" if c.displacement_flow else "false",
+            "drag": {"model": c.drag, "treatment": c.drag_treatment},
+            "kernel": {"voidFraction": c.void_fraction,
+                       "sigmaOverCell": repr(c.kernel_sigma_over_cell),
+                       "sigmaOverDiameter": repr(c.kernel_sigma_over_diameter),
+                       "reuseOverSigma": repr(c.kernel_reuse_over_sigma),
+                       "epsMin": repr(c.eps_min)},
+            "sampling": {"velocity": c.velocity_sampling},
+            "undisturbed": {"correction": c.undisturbed_correction,
+                            "length": c.history_length},
+            "history": {"model": c.history_force},
+            "wall": wall,
+            "forces": {"pressure": "true" if c.pressure_force else "false",
+                       "rotationalDrag": "true" if c.rotational_drag else "false"},
+            "exchange": {"forceExchange": c.force_exchange,
+                         "terminateSignal": c.terminate_signal},
+            "diagnostics": {"checkMomentumBalance":
+                            "true" if c.check_momentum_balance else "false"},
+        })
 
     _write(fluid_dir / "constant/turbulenceProperties",
            render_fields.turbulence_properties(f.turbulence))

@@ -10,10 +10,15 @@ def test_coupling_properties_from_case(tmp_path):
     c = case_mod.load(ROOT / "cases" / "resting_bed", ["coupling.eps_min=0.35"])
     render_foam.write_case(c, tmp_path)
     cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
-    assert float(cp["epsMin"]) == 0.35
+    assert float(cp["kernel"]["epsMin"]) == 0.35
     assert float(cp["rhoFluid"]) == c.fluid.rho_kg_m3
-    assert abs(float(cp["nu"]) - c.fluid.mu_Pa_s / c.fluid.rho_kg_m3) < 1e-18
-    assert cp["drag"] == "DiFelice"
+    assert cp["drag"]["model"] == "DiFelice"
+    assert cp["wall"]["model"] == "none"              # no lubrication range: off
+    # nu is written once, in transportProperties (the solver's transport model)
+    assert "nu" not in cp
+    tp = ParsedParameterFile(str(tmp_path / "constant" / "transportProperties"))
+    nu = tp["nu"][-1] if isinstance(tp["nu"], list) else str(tp["nu"]).split()[-1]
+    assert abs(float(nu) - c.fluid.mu_Pa_s / c.fluid.rho_kg_m3) < 1e-18
     ctrl = ParsedParameterFile(str(tmp_path / "system" / "controlDict"))
     assert float(ctrl["deltaT"]) == c.coupling.dt_fluid_s
     dec = ParsedParameterFile(str(tmp_path / "system" / "decomposeParDict"))
@@ -21,16 +26,24 @@ def test_coupling_properties_from_case(tmp_path):
 
 
 def test_wall_and_history_options_reach_the_solver(tmp_path):
-    c = case_mod.load(ROOT / "cases" / "tencate2002",
-                      ["coupling.history_advection=sampled", "coupling.history_force=Basset"])
+    c = case_mod.load(ROOT / "cases" / "tencate2002")
     render_foam.write_case(c, tmp_path)
     cp = ParsedParameterFile(str(tmp_path / "constant" / "couplingProperties"))
-    assert cp["wallLubricationModel"] == "Brenner"
-    assert float(cp["wallLubricationRange"]) == 5.0
-    assert cp["historyAdvection"] == "sampled"
-    assert cp["wallTangential"] == "Faxen"
+    assert cp["wall"]["model"] == "Brenner"
+    assert float(cp["wall"]["range"]) == 5.0
+    assert cp["wall"]["tangential"] == "Faxen"
     assert float(cp["rhoParticle"]) == c.grains.rho_kg_m3   # the wall damping's cap
-    assert cp["historyForce"] == "Basset"
+    assert cp["undisturbed"]["correction"] == "history"
+    assert int(cp["undisturbed"]["length"]) == 10000
+    assert cp["history"]["model"] == "MeiAdrian"
+
+
+def test_fluid_only_case_has_no_coupling_properties(tmp_path):
+    c = case_mod.load(ROOT / "cases" / "rigid-pile")
+    render_foam.write_case(c, tmp_path, coupled=False)
+    assert not (tmp_path / "constant" / "couplingProperties").exists()
+    ctrl = ParsedParameterFile(str(tmp_path / "system" / "controlDict"))
+    assert ctrl["application"] == "scourFluidFoam"
 
 
 def test_convection_scheme_of_the_coupled_momentum_equation(tmp_path):

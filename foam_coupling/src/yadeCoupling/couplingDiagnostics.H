@@ -1,0 +1,140 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 The scour project
+-------------------------------------------------------------------------------
+License
+    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any later
+    version.
+
+    It is distributed in the hope that it will be useful, but WITHOUT ANY
+    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
+    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
+    details.
+
+    You should have received a copy of the GNU General Public License along
+    with it.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::yade::couplingDiagnostics
+
+Description
+    What the coupling reports, none of which changes the solution:
+
+      - the momentum balance of each exchange, |sum F_c + int rho_f f dV| /
+        sum |F_c|, in postProcessing/momentumBalance.dat (a warning above
+        1e-8 for explicit drag, where it must hold to round-off);
+      - the wall time of each exchange stage, one log line per exchange
+        ("Coupling: N grains, stage wall s: ...", read by scour/profile.py;
+        "receive" holds this rank's wait for YADE's DEM steps);
+      - a warning when YADE's steps per exchange do not add up to the fluid
+        step (the clocks drift apart), and when grains leave the mesh;
+      - each grain's forces at the write times,
+        postProcessing/particles/<time>.csv.
+
+    Settings: the sub-dictionary diagnostics of couplingProperties
+        checkMomentumBalance   BOOL
+
+SourceFiles
+    couplingDiagnostics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef yadeCouplingDiagnostics_H
+#define yadeCouplingDiagnostics_H
+
+#include "fvMesh.H"
+#include "OFstream.H"
+#include "yadeExchange.H"
+#include "grainForces.H"
+#include "fluidSources.H"
+
+namespace Foam
+{
+namespace yade
+{
+
+//- Wall time of the stages of one exchange, s
+struct stageTimes
+{
+    scalar receive = 0;
+    scalar locate = 0;
+    scalar map = 0;
+    scalar forces = 0;
+    scalar send = 0;
+    scalar sources = 0;
+};
+
+
+class couplingDiagnostics
+{
+    // Private data
+
+        const fvMesh& mesh_;
+        bool checkBalance_;
+        autoPtr<OFstream> balanceFile_;
+        scalar maxBalanceError_;
+        bool dtWarned_;
+
+        //- Lost grains last reported (a warning only when it changes)
+        label lastLost_;
+
+
+public:
+
+    // Constructors
+
+        couplingDiagnostics(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Compare the grains' coupled forces with the sources' integral
+        void checkMomentumBalance
+        (
+            const yadeExchange& grains,
+            const grainForces& forces,
+            const fluidSources& sources,
+            const volVectorField& U
+        );
+
+        //- Warn once when YADE's dt times its steps is not the fluid's dt
+        void checkClocks(const scalar dtFluid, const scalar dtYade);
+
+        //- The per-exchange stage line
+        void printStages
+        (
+            const label nGrains,
+            const stageTimes& t,
+            const label nRebuilt,
+            const label nKept
+        ) const;
+
+        //- Warn about grains outside the fluid mesh (no force, no source)
+        void reportLost(const yadeExchange& grains, const label nLost);
+
+        //- Every grain's forces, one CSV per write time (the master writes)
+        void writeParticles
+        (
+            const yadeExchange& grains,
+            const grainForces& forces
+        ) const;
+
+        //- Largest |sum F + integral source| / sum |F| seen so far
+        scalar maxBalanceError() const { return maxBalanceError_; }
+};
+
+} // End namespace yade
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

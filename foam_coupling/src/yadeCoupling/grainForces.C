@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 The scour project
+-------------------------------------------------------------------------------
+License
+    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any later
+    version.
+
+    It is distributed in the hope that it will be useful, but WITHOUT ANY
+    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
+    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
+    details.
+
+    You should have received a copy of the GNU General Public License along
+    with it.  If not, see <http://www.gnu.org/licenses/>.
+
+\*---------------------------------------------------------------------------*/
+
+#include "grainForces.H"
+#include "couplingEntries.H"
+#include "parallelSums.H"
+#include "mathematicalConstants.H"
+
+using Foam::constant::mathematical::pi;
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::yade::grainForces::grainForces
+(
+    const fvMesh& mesh,
+    const dictionary& couplingDict,
+    const couplingConstants& constants
+)
+:
+    c_(constants),
+    implicitDrag_(false),
+    pressureForce_(true),
+    rotationalDrag_(true)
+{
+    const dictionary& dragDict = couplingDict.subDict("drag");
+    drag_ = dragModel::New(dragDict.get<word>("model"), dragDict);
+    implicitDrag_ =
+        selectByName(dragDict, "treatment", {"explicit", "semiImplicit"}) == 1;
+
+    const dictionary& forcesDict = couplingDict.subDict("forces");
+    pressureForce_ = forcesDict.get<bool>("pressure");
+    rotationalDrag_ = forcesDict.get<bool>("rotationalDrag");
+
+    wall_ = wallModel::New(mesh, couplingDict.subDict("wall"), c_);
+    history_ = historyForceModel::New(couplingDict.subDict("history"));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::yade::grainForces::compute
+(
+    const yadeExchange& grains,
+    const fluidSampler& fluid,
+    const kernelMap& map,
+    const undisturbedHistory& history,
+    const scalar dt,
+    const word& timeName
+)
+{
+    const label n = grains.size();
+    const scalar rho = c_.rhoF;
+    const scalar nu = c_.nu;
+    const scalar Cm = c_.Cm;
+    const vectorList& uS = fluid.u();
+    const scalarList& eS = fluid.eps();
+    const vectorList& gpS = fluid.gradp();
+    const vectorList& aS = fluid.DUDt();
+    const vectorList& wS = fluid.curlU();
+
+    force_.setSize(n);      force_ = Zero;
+    torque_.setSize(n);     torque_ = Zero;
+    coupled_.setSize(n);    coupled_ = Zero;
+    Fdrag_.setSize(n);     Fdrag_ = Zero;
+    pressure_.setSize(n);   pressure_ = Zero;
+    buoyancy_.setSize(n);   buoyancy_ = Zero;
+    addedMass_.setSize(n);  addedMass_ = Zero;
+    K_.setSize(n);          K_ = 0;
+    slip_.setSize(n);       slip_ = Zero;
+    eps_.setSize(n);        eps_ = 0;
+
+    vectorList Fwall;
+    wall_->forces(grains, dt, Fwall);
+
+    label nBad = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!grains.ownedHere(i))
+        {
+            continue;
+        }
+        const scalar d = 2*grains.radius(i);
+        const scalar Vp = pi*pow3(d)/6;
+        const vector v = grains.velocity(i);
+        const scalar eps = max(eS[i], map.epsMin());
+        const vector w = uS[i] - v;
+
+        const vector wU =
+            history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
+        const scalar K = history.dragCoeff
+        (
+            i,
+            drag_->coeff(d, mag(wU), eps, nu, rho),
+            map.sigma()
+        );
+        K_[i] = K;
+        eps_[i] = eps;
+        Fdrag_[i] = K*wU;
+        vector Fhist(Zero);
+        if (history_->active())
+        {
+            slip_[i] = wU;
+            Fhist = history_->force(history.pastSlip(i), wU, d, nu, rho, dt);
+        }
+        if (pressureForce_)
+        {
+            // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
+            // part is not in p, so the buoyancy is returned explicitly.
+            pressure_[i] = -rho*Vp*gpS[i];
+            buoyancy_[i] = -rho*Vp*c_.g;
+        }
+        if (Cm > 0)
+        {
+            addedMass_[i] = Cm*rho*Vp*(aS[i] - c_.g);
+        }
+        if (rotationalDrag_)
+        {
+            torque_[i] = pi*rho*nu*pow3(d)*(0.5*wS[i] - grains.omega(i));
+        }
+        // (history and wall forces are in the total, not in the drag column;
+        //  the wall force's reaction is the wall's, not the fluid's)
+        force_[i] =
+            Fdrag_[i] + Fhist + Fwall[i] + pressure_[i] + buoyancy_[i]
+          + addedMass_[i];
+        coupled_[i] = Fdrag_[i] + Fhist + Cm*rho*Vp*aS[i];
+
+        if (!std::isfinite(magSqr(force_[i])) || !std::isfinite(magSqr(torque_[i])))
+        {
+            ++nBad;
+            if (nBad <= 5)
+            {
+                Pout<< "ERROR: non-finite fluid force on coupled particle index "
+                    << i << " at " << grains.position(i) << ": u_f = " << uS[i]
+                    << " eps = " << eps << " grad p = " << gpS[i] << endl;
+            }
+        }
+    }
+    if (returnReduce(nBad, sumOp<label>()) > 0)
+    {
+        FatalErrorInFunction
+            << "non-finite fluid forces at time " << timeName
+            << ": the fluid solution has diverged (check the CFL number and"
+            << " the coupling time step against tau_p)" << exit(FatalError);
+    }
+
+    // Non-owners need the grains' coupled force to spread it.
+    sumOverRanks(coupled_);
+    if (history_->active())
+    {
+        sumOverRanks(slip_);
+    }
+    if (implicitDrag_)
+    {
+        sumOverRanks(K_);
+        sumOverRanks(Fdrag_);
+    }
+}
+
+// ************************************************************************* //

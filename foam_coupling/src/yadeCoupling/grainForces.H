@@ -1,0 +1,144 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 The scour project
+-------------------------------------------------------------------------------
+License
+    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any later
+    version.
+
+    It is distributed in the hope that it will be useful, but WITHOUT ANY
+    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
+    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
+    details.
+
+    You should have received a copy of the GNU General Public License along
+    with it.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::yade::grainForces
+
+Description
+    The fluid's force and torque on each grain, returned to YADE in N and N m:
+
+        F = F_drag + F_history + F_wall + F_pressure + F_buoyancy + F_addedMass
+        F_drag      = K(d, |w|, eps) w,        w = u_f - v_p (undisturbed)
+        F_pressure  = -rho_f V_p grad p        (kinematic p times rho_f)
+        F_buoyancy  = -rho_f V_p g             (p has no hydrostatic part;
+                                                YADE applies the weight)
+        F_addedMass = C_m rho_f V_p (Du_f/Dt - g)
+        T           = pi mu d^3 (curl(u_f)/2 - omega_p)
+
+    and the coupled part whose reaction the fluid takes (the drag, the
+    history force and the added mass on the fluid's acceleration). Model A
+    of the volume-averaged equations: the fluid carries eps grad(p), so the
+    pressure part of the interaction is not a source term.
+
+    Added mass: YADE integrates a grain with density rho_p + C_m rho_f (the
+    implicit -C_m rho_f V dv/dt half); -g removes the extra weight.
+
+    Settings (couplingProperties):
+        drag    { model NAME; treatment explicit | semiImplicit; }
+        forces  { pressure BOOL; rotationalDrag BOOL; }
+        wall    { model NAME; ... }     (wallModels/)
+        history { model NAME; }         (historyForceModels/)
+
+SourceFiles
+    grainForces.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef yadeGrainForces_H
+#define yadeGrainForces_H
+
+#include "fvMesh.H"
+#include "yadeExchange.H"
+#include "couplingConstants.H"
+#include "dragModel.H"
+#include "wallModel.H"
+#include "historyForceModel.H"
+#include "fluidSampler.H"
+#include "kernelMap.H"
+#include "undisturbedHistory.H"
+
+namespace Foam
+{
+namespace yade
+{
+
+class grainForces
+{
+    // Private data
+
+        couplingConstants c_;
+        autoPtr<dragModel> drag_;
+
+        //- Drag reaction as an implicit coefficient (semiImplicit)
+        bool implicitDrag_;
+        bool pressureForce_;
+        bool rotationalDrag_;
+        autoPtr<wallModel> wall_;
+        autoPtr<historyForceModel> history_;
+
+        //- Per grain: total force and torque, the coupled part, the columns
+        //  of the particle output, K (kg/s), eps and the undisturbed slip
+        vectorList force_, torque_, coupled_;
+        vectorList Fdrag_, pressure_, buoyancy_, addedMass_;
+        scalarList K_, eps_;
+        vectorList slip_;
+
+
+public:
+
+    // Constructors
+
+        grainForces
+        (
+            const fvMesh& mesh,
+            const dictionary& couplingDict,
+            const couplingConstants& constants
+        );
+
+
+    // Member Functions
+
+        //- Forces on the grains owned here from the sampled fluid; the coupled
+        //  force (and K, drag for semiImplicit) summed to every rank after
+        void compute
+        (
+            const yadeExchange& grains,
+            const fluidSampler& fluid,
+            const kernelMap& map,
+            const undisturbedHistory& history,
+            const scalar dt,
+            const word& timeName
+        );
+
+        bool implicitDrag() const { return implicitDrag_; }
+
+        const vectorList& force() const { return force_; }
+        const vectorList& torque() const { return torque_; }
+        const vectorList& coupled() const { return coupled_; }
+        const vectorList& drag() const { return Fdrag_; }
+        const vectorList& pressure() const { return pressure_; }
+        const vectorList& buoyancy() const { return buoyancy_; }
+        const vectorList& addedMass() const { return addedMass_; }
+        const scalarList& K() const { return K_; }
+        const scalarList& eps() const { return eps_; }
+        const vectorList& slip() const { return slip_; }
+};
+
+} // End namespace yade
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,161 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2026 The scour project
+-------------------------------------------------------------------------------
+License
+    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+
+    It is free software: you can redistribute it and/or modify it under the
+    terms of the GNU General Public License as published by the Free Software
+    Foundation, either version 3 of the License, or (at your option) any later
+    version.
+
+    It is distributed in the hope that it will be useful, but WITHOUT ANY
+    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
+    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
+    details.
+
+    You should have received a copy of the GNU General Public License along
+    with it.  If not, see <http://www.gnu.org/licenses/>.
+
+Class
+    Foam::yade::undisturbedHistory
+
+Description
+    The undisturbed fluid velocity at a grain: a grain whose force is spread
+    over a kernel comparable to its size sees its own wake in the sampled
+    velocity. For a Gaussian force of std sigma and the same Gaussian
+    average, the unsteady Stokes response to an impulse P after a lag tau is
+    (2/3) P/rho (4 pi (sigma^2 + nu tau))^-3/2 (momentum diffuses as heat;
+    the solenoidal part at the centre is 2/3).
+
+      correction none     the sampled velocity as it is
+      correction steady   removes the steady limit F/(6 pi mu sigma sqrt(pi))
+                          (Maxey & Patel 2001) by dividing the drag
+                          coefficient by (1 - K/(6 pi mu sigma sqrt(pi)))
+      correction history  sums the response over the grain's own past
+                          forces, each at the offset between where it acted
+                          and where the grain is now (a falling grain leaves
+                          its wake behind); the past forces stay where they
+                          were given
+
+    The history (kept on every rank) also holds the undisturbed slip per
+    exchange, which the history force integrates. YADE sends no ids: a
+    grain's history follows it to its new record index by position.
+
+    Settings: the sub-dictionary undisturbed of couplingProperties
+        correction     none | steady | history
+        length         exchanges kept per grain (the older ones are
+                       represented by the oldest, as a tail)
+
+SourceFiles
+    undisturbedHistory.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef yadeUndisturbedHistory_H
+#define yadeUndisturbedHistory_H
+
+#include "DynamicList.H"
+#include "vectorList.H"
+#include "scalarList.H"
+#include "point.H"
+#include "yadeExchange.H"
+
+namespace Foam
+{
+class dictionary;
+
+namespace yade
+{
+
+class undisturbedHistory
+{
+public:
+
+    enum class correction { none, steady, history };
+
+
+private:
+
+    // Private data
+
+        correction correction_;
+        label length_;
+        scalar rhoF_;
+        scalar nu_;
+
+        //- Past coupled forces per grain, oldest first, where each acted,
+        //  and the undisturbed slip u - v of that exchange (m/s)
+        List<DynamicList<vector>> force_;
+        List<DynamicList<vector>> at_;
+        List<DynamicList<vector>> slip_;
+        boolList truncated_;
+
+        //- Last exchange's positions and velocities (to follow the grains)
+        vectorList prevPos_;
+        vectorList prevVel_;
+
+
+    // Private Member Functions
+
+        //- Gaussian-averaged velocity at offset r from a Gaussian impulse P
+        //  once both widths and the diffusion add up to variance s2
+        //  (solenoidal part)
+        static vector impulseResponse(const vector& r, scalar s2, const vector& P);
+
+        //- The grain's own disturbance at x: its past forces' response
+        vector selfVelocity(label i, const point& x, scalar sigma, scalar dt) const;
+
+
+public:
+
+    // Constructors
+
+        undisturbedHistory(const dictionary& dict, scalar rhoF, scalar nu);
+
+
+    // Member Functions
+
+        bool keepsHistory() const { return correction_ == correction::history; }
+
+        //- Carry each grain's history to its index in this exchange
+        void match(const yadeExchange& grains, scalar dt);
+
+        //- The slip w = u - v without grain i's own disturbance (history)
+        //  at x, sigma the kernel std per grain (m)
+        vector undisturbedSlip
+        (
+            label i,
+            const vector& w,
+            const point& x,
+            const scalarList& sigma,
+            scalar dt
+        ) const;
+
+        //- Grain i's drag coefficient K on the undisturbed slip (steady)
+        scalar dragCoeff(label i, scalar K, const scalarList& sigma) const;
+
+        //- Append this exchange's coupled forces and undisturbed slips
+        void record
+        (
+            const yadeExchange& grains,
+            const vectorList& coupledForce,
+            const vectorList& slip
+        );
+
+        //- Grain i's past undisturbed slips, oldest first
+        const DynamicList<vector>& pastSlip(label i) const { return slip_[i]; }
+};
+
+} // End namespace yade
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
