@@ -312,23 +312,16 @@ class Coupling(Section):
                                          "velocity (kernel sampling only): its steady "
                                          "regularised Stokeslet, or the unsteady response to "
                                          "its force history")
-    history_advection: str = si("", "none", choices=("none", "sampled"),
-                                doc="'sampled': the past impulses of the history correction "
-                                    "drift with the fluid velocity sampled at the grain "
-                                    "(Galilean invariant; keeps the disturbance's "
-                                    "self-advection); 'none': they stay where they were given")
-    history_force: str = si("", "none", choices=("none", "MeiAdrian", "Basset"),
+    history_force: str = si("", "none", choices=("none", "MeiAdrian"),
                             doc="unsteady history force: Mei & Adrian's (1992) finite-Re "
-                                "kernel, or Basset's creeping-flow kernel 1/sqrt(t); needs "
-                                "undisturbed_correction = 'history'")
+                                "kernel; needs undisturbed_correction = 'history'")
     wall_lubrication_range: float = si("1", 0.0, lo=0.0, hi=10.0,
                                        doc="lubrication force of a grain closing on a wall "
                                            "within this many diameters; 0 switches it off")
-    wall_lubrication_model: str = si("", "asymptote", choices=("asymptote", "Brenner"),
-                                     doc="excess normal drag near a wall: 'asymptote' a/h "
-                                         "(lubrication limit), 'Brenner' the full "
-                                         "normal-approach factor (Bevan & Prieve 2000 fit); "
-                                         "both taken relative to their value at the range")
+    wall_lubrication_model: str = si("", "Brenner", choices=("Brenner",),
+                                     doc="excess normal drag near a wall: 'Brenner' the full "
+                                         "normal-approach factor (Bevan & Prieve 2000 fit), "
+                                         "taken relative to its value at the range")
     wall_tangential: str = si("", "none", choices=("none", "Faxen"),
                               doc="excess drag on the motion along the nearest wall within "
                                   "the lubrication range: 'Faxen' (Faxen's series, Goldman, "
@@ -587,9 +580,6 @@ class Case:
         if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
             raise CaseError(f"coupling.undisturbed_correction = {c.undisturbed_correction!r} "
                             f"needs coupling.velocity_sampling = 'kernel'")
-        if c.history_advection != "none" and c.undisturbed_correction != "history":
-            raise CaseError(f"coupling.history_advection = {c.history_advection!r} needs "
-                            f"coupling.undisturbed_correction = 'history'")
         if c.history_force != "none" and c.undisturbed_correction != "history":
             raise CaseError(f"coupling.history_force = {c.history_force!r} needs "
                             f"coupling.undisturbed_correction = 'history' (the undisturbed slip)")

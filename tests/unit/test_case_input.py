@@ -91,14 +91,24 @@ def test_resolved_case_roundtrip(tmp_path):
 
 
 def test_history_options_need_the_history_correction():
-    bed = ROOT / "cases" / "resting_bed"
-    for opt in ("coupling.history_advection=sampled", "coupling.history_force=Basset"):
-        with pytest.raises(case_mod.CaseError) as e:
-            load(opt, name=bed)
-        assert "undisturbed_correction = 'history'" in str(e.value), str(e.value)
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.history_force=MeiAdrian", name=ROOT / "cases" / "resting_bed")
+    assert "undisturbed_correction = 'history'" in str(e.value), str(e.value)
     with pytest.raises(case_mod.CaseError) as e:
         load("coupling.wall_lubrication_model=Stokes")
     assert "coupling.wall_lubrication_model" in str(e.value) and "Brenner" in str(e.value)
+
+
+def test_pruned_models_are_refused_by_name():
+    # no shipped case used them; the solver has no class for them any more
+    for opt, valid in (("coupling.history_force=Basset", "MeiAdrian"),
+                       ("coupling.wall_lubrication_model=asymptote", "Brenner")):
+        with pytest.raises(case_mod.CaseError) as e:
+            load(opt, name=ROOT / "cases" / "tencate2002")
+        assert opt.split("=")[0] in str(e.value) and valid in str(e.value), str(e.value)
+    with pytest.raises(case_mod.CaseError) as e:
+        load("coupling.history_advection=sampled", name=ROOT / "cases" / "tencate2002")
+    assert "unknown key(s) ['history_advection']" in str(e.value), str(e.value)
 
 
 def test_tangential_wall_drag_needs_a_range():
