@@ -29,8 +29,9 @@ def foam_env() -> dict:
     return dict(_foam_env_cache)
 
 
-def solver_binary() -> Path:
-    exe = BUILD / "bin" / "scourFoam"
+def solver_binary(name: str = "scourFoam") -> Path:
+    """Our built application: scourFoam (coupled) or scourFluidFoam (fluid only)."""
+    exe = BUILD / "bin" / name
     if not exe.exists():
         raise RunError(f"{exe} is missing: run `make build`")
     return exe

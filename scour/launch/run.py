@@ -55,7 +55,7 @@ def fluid_only_command(case: case_mod.Case, run_dir: Path) -> list:
     colour-1 split library is not put on the path.
     """
     K = case.run.fluid_ranks
-    solver = [str(solver_binary()), "-case", str(run_dir / "fluid")]
+    solver = [str(solver_binary("scourFluidFoam")), "-case", str(run_dir / "fluid")]
     if K == 1:
         return solver
     return ["mpiexec", "--oversubscribe", "-n", str(K)] + solver + ["-parallel"]
