@@ -363,6 +363,8 @@ def test_a_bed_thinner_than_three_grains_is_refused(tmp_path):
     with pytest.raises(CaseError, match=r"scene\.bed_thickness_m = 0\.003 m .*3 grain layers"):
         sand_bed.check(c)
     # and deposit() itself refuses it in YADE, before building anything
+    from scour.launch.environment import yadeimport_link
+    yadeimport_link()                     # build/yadeimport/, as any YADE run makes it
     r = subprocess.run(
         [YADE_PYTHON, "-c", "import json, os, sys; sys.path.insert(0, 'yade_scripts'); "
          "from yadeimport import O; import sand_bed; "
