@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 # One fluid rank of the MPMD job: exec the solver with its output in a log of
 # its own (log.scourFoam.<world rank>). exec keeps the PID, so mpiexec sees the
 # solver itself die or end.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 // Stop on a non-finite or exploding U or p, naming field, cell, position and
 // time, before the bad state is written or handed to YADE. std::isfinite
 // raises no floating-point trap, so this runs before anything compares a NaN.

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 // Write the fields at write times, then the write.complete marker.
 runTime.write();
 if (runTime.writeTime())

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 // After YADE's terminate signal: the last state written, the balance reported.
 // YADE's last exchange carries its final state; the fluid then solved one
 // more step. Fields and grains of that exchange were written together if it

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 // The old-time fluid fraction of d(eps)/dt, and eps on the faces, after ++runTime.
 // The exchange overwrote alpha before the time step advanced, so OpenFOAM stored
 // the new eps as the old one (d(eps)/dt = 0): the previous exchange's eps goes

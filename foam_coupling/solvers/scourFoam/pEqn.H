@@ -1,3 +1,19 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
+   \\    /   O peration     |
+    \\  /    A nd           | www.openfoam.com
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+    Copyright (C) 2011-2017 OpenFOAM Foundation
+    Modified (C) 2026 The scour project
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Derived from OpenFOAM v1912's pisoFoam/pEqn.H; part of scour.
+    Free software under the GNU General Public License, version 3 or
+    (at your option) any later version, WITHOUT ANY WARRANTY; see LICENSE.
+\*---------------------------------------------------------------------------*/
 // Pressure of the volume-averaged fluid: eps U = eps HbyA - eps rAU eps grad p,
 // and div(eps_f phi) = -d(eps)/dt gives
 //   laplacian(eps_f (rAU eps)_f, p) = div(eps_f phiHbyA) + d(eps)/dt

@@ -5,17 +5,20 @@
     \\  /    A nd           | www.openfoam.com
      \\/     M anipulation  |
 -------------------------------------------------------------------------------
-    Copyright (C) 2011-2016 OpenFOAM Foundation
+    Copyright (C) 2011-2017 OpenFOAM Foundation
     Copyright (C) 2019 OpenCFD Ltd.
-    Modified (C) 2026 The scour project (derived from icoFoam and pisoFoam)
+    Modified (C) 2026 The scour project
 -------------------------------------------------------------------------------
 License
-    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
+    SPDX-License-Identifier: GPL-3.0-or-later
 
-    It is free software: you can redistribute it and/or modify it under the
-    terms of the GNU General Public License as published by the Free Software
-    Foundation, either version 3 of the License, or (at your option) any later
-    version.
+    Derived from OpenFOAM v1912's icoFoam/icoFoam.C and pisoFoam/pisoFoam.C;
+    part of scour, see LICENSE.
+
+    This file is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by the
+    Free Software Foundation, either version 3 of the License, or (at your
+    option) any later version.
 
     It is distributed in the hope that it will be useful, but WITHOUT ANY
     WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS

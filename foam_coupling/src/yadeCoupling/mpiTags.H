@@ -1,4 +1,8 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright (C) 2026 The scour project
+    This file is part of scour; see LICENSE.
+-------------------------------------------------------------------------------
 Description
     The constants of YADE 2023.02a's FoamCoupling wire protocol (serial-YADE
     mode), named once. See docs/coupling-protocol.md for the exchange order.

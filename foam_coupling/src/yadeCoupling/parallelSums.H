@@ -1,28 +1,8 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
-   \\    /   O peration     |
-    \\  /    A nd           | www.openfoam.com
-     \\/     M anipulation  |
--------------------------------------------------------------------------------
+    SPDX-License-Identifier: GPL-3.0-or-later
     Copyright (C) 2026 The scour project
+    This file is part of scour; see LICENSE.
 -------------------------------------------------------------------------------
-License
-    This file is part of scour's OpenFOAM coupling, built on OpenFOAM.
-
-    It is free software: you can redistribute it and/or modify it under the
-    terms of the GNU General Public License as published by the Free Software
-    Foundation, either version 3 of the License, or (at your option) any later
-    version.
-
-    It is distributed in the hope that it will be useful, but WITHOUT ANY
-    WARRANTY; without even the implied warranty of MERCHANTABILITY or FITNESS
-    FOR A PARTICULAR PURPOSE.  See the GNU General Public License for more
-    details.
-
-    You should have received a copy of the GNU General Public License along
-    with it.  If not, see <http://www.gnu.org/licenses/>.
-
 Description
     Sums of per-grain lists over the fluid ranks. Every rank holds every
     grain's record and adds its own cells' share; these make the lists whole

@@ -1,4 +1,8 @@
 /*---------------------------------------------------------------------------*\
+    SPDX-License-Identifier: GPL-3.0-or-later
+    Copyright (C) 2026 The scour project
+    This file is part of scour; see LICENSE.
+-------------------------------------------------------------------------------
     YADE 2023.02a FoamCoupling wire protocol, fluid side (serial-YADE mode).
 \*---------------------------------------------------------------------------*/
 

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 /*  Di Felice (1994): F = Cd pi d^2/8 rho eps^2 |w| w eps^-chi, with
     Re = eps |w| d / nu, Cd = (0.63 + 4.8/sqrt(Re))^2 and
     chi = 3.7 - 0.65 exp(-(1.5 - log10 Re)^2/2). The square is expanded so

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 /*  Gidaspow (1994): Ergun (1952) for eps < 0.8, Wen & Yu (1966) above.
     Per grain F = V_p beta (u_f - v_p)/(1 - eps):
       Ergun:  K = V_p [150 (1 - eps) mu/(eps d^2) + 1.75 rho |w|/d]

@@ -1,3 +1,6 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Copyright (C) 2026 The scour project
+// This file is part of scour; see LICENSE.
 /*  Stokes drag, F = 3 pi mu d (u_f - v_p): the Re -> 0 limit, no crowding. */
 #include "dragModel.H"
 #include "addToRunTimeSelectionTable.H"
