@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Equilibrium scour depth at a circular pile from the empirical references in
 ../shared/data/scour_equilibrium_references.csv (order-of-magnitude references,
 not data; the file lists their sources and limits).

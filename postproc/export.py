@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """ParaView-ready output of a run: grains as VTK point clouds, the fluid via its .foam file.
 
     vtk/grains_<time>.vtp   one per particle write time: diameter, velocity and the

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Flow around a pile on a rigid bed (Roulund et al. 2005, issue 4): from one run
 directory of a ``domain.kind = 'pile_channel'`` case, the validation outputs.
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Matplotlib helpers shared by the postprocessing figures.
 
 :func:`pyplot` is matplotlib on the Agg backend (no display: batch runs, CI, YADE's

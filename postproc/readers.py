@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Readers for what a coupled run writes (numpy only; see scour/launch/run.py for the layout)."""
 from __future__ import annotations
 

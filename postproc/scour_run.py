@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The closing step of a sand-bed run: bed files for every snapshot and metrics.json.
 
 metrics.json keys (SI): max_scour_depth_m (below the initial bed level),

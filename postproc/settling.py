@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Single-sphere settling (ten Cate et al. 2002): trajectory, metrics, figure.
 
 Definitions (the same for every case and every solver):

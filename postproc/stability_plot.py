@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The stability map of `scour bench stability` (scour/bench/stability.py): a PNG of
 the runs on pairs of the ratios the guards judge, coloured by outcome, and a markdown
 table."""

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Command line: `scour check|run CASE ...` (also `python3 -m scour`)."""
 from __future__ import annotations
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Grains of a sand-bed run: where each one is, and snapshots of the bed.
 
 Every grain is in one of three places: in the bed (still in the scene),

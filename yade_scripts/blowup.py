@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Run-time blow-up check of the DEM side, cheap enough for every exchange.
 
 The cheap part is YADE's C++ kineticEnergy() over all bodies: a NaN or infinite

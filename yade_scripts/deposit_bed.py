@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Deposit (or find in the cache) the sand bed of a case, before the coupled job.
 
 Run by `scour run` as a plain YADE process, so the long gravity deposition of a

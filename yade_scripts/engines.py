@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The DEM cycle as an engine list, in order, each engine labelled."""
 from yadeimport import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, Bo1_Wall_Aabb,
                         Bo1_Facet_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,

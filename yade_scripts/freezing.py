@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Deep-bed freezing during a coupled sand-bed run: what the DEM may skip, and waking.
 
 Grains whose top is more than scene.frozen_depth_m below the bed surface are

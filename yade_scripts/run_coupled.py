@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """YADE side of a coupled run: build the scene of a case and exchange with scourFoam.
 
 Launched by `scour run` (scour/launch/run.py), never by hand:

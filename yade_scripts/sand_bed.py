@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The sand bed of a scour case: deposit it once under gravity, cache it, add it to a scene.
 
 The bed fills the channel's width (y in [0, W]) over scene.bed_x_range_m = [x0, x1]

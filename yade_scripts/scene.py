@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The DEM scene of a case: materials, grains and rigid boundaries.
 
 Grains are spring-dashpot spheres (YADE ViscElMat: contact time t_c and

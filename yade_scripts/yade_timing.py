@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Per-engine wall time of the coupled loop (O.timingEnabled), as yade/timing.json.
 
 `scour bench profile` reads it: DEM = ForceResetter, collider, InteractionLoop and

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Bed profiles of a scour run (issue 5): grains -> bed surface, profiles, scour depth,
 and the files engineers use.
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The bed files engineers use, written from a run (:func:`export_bed`): CSV tables,
 VTK for ParaView and PNG figures. pyvista and matplotlib are imported inside the
 writers, so this module imports with numpy only (YADE's Python exports CSV).

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Bed geometry of a pile-channel case: the case as a dict, the pile (:class:`Pile`),
 the grid of bed columns (:class:`Grid`), distances from the pile axis and each column's
 area outside the pile (:func:`open_fraction`).

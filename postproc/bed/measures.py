@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Measures of a bed surface: near-pile and far-field regions, the bed level, the
 maximum scour depth, the depths beside the pile, far-field change and the two profiles;
 :func:`scour_depth_now` for YADE's progress line. numpy only.

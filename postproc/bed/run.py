@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """A run's bed, read from its outputs: the grain snapshots, the surface of each
 (:class:`BedRun`, cached), the scour history and the bed metrics (:func:`metrics_bed`).
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Bed surface z_bed(x, y) from the grains: each column's solid-fraction profile and
 the height where it falls to the threshold (:func:`bed_surface`). numpy only.
 

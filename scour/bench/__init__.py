@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The bench layer: run time against error, ours beside a peer on the same case.
 
     timings.py    wall-time shares of a finished run, from its logs

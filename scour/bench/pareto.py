@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour bench settling --pareto`: run time against error over the settings of one case.
 
 Around the validated setting of one ten Cate case (E4 by default: 10x10x16 = 1,600

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour bench profile RUN_OR_CASE` and `scour bench exchange`: measured wall-time shares.
 
 profile: a finished run directory is analysed (scour/bench/timings.py); a case name is run

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour bench scour`: run time against error on the scour demo, against a fine reference.
 
 Every setting is one `scour run` of the same case (cases/scour-demo by default) to the

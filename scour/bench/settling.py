@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour bench settling`: our solver and OpenFOAM's own DPMFoam on the same ten Cate case.
 
 For each case (E4 and E1 by default) and each setting (mesh, time step, coupling

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour bench stability`: which time steps, stiffnesses and grain/cell sizes stay bounded.
 
 Each sweep point is a short coupled run of a small settling cloud (the default base:

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Where a coupled run's wall time goes: DEM, CFD, the exchange and I/O (`scour bench profile`).
 
 Sources (all real clocks, no estimates from models):

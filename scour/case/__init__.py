@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The case layer: one description of a run, declared once, checked before launch.
 
     params.py        how a parameter is declared (unit, range, meaning)

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The smallest cell a grain can sit in and the Gaussian kernel's volume there: shared by
 the cell/grain stability guard and the lag stability's lone-grain fluid fraction."""
 from __future__ import annotations

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The cross-parameter checks of a case, all made before launch, in one place.
 
 Each refusal names the parameters, their values and what is allowed. The stability

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """What `scour check` and `scour run` say about a case before anything runs: its
 stability warnings, the grain and fluid numbers, the sediment regime, the drag
 exchange's gain. Lines of text, printed by the CLI."""

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The solver's drag laws in Python, for checks before launch (stdlib only).
 
 Each law gives K in F = K (u_f - v_p) for one grain (N s/m), written exactly as in

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Stability guards before launch: each one names the parameter, its value and the limit.
 
 Four checks keep a case inside the region where the explicit, lagged DEM-CFD scheme

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Stability of the lagged drag exchange, with the scene's fluid fraction (stdlib only).
 
 The fluid and the grains swap drag once per CFD step dt. Linearised about the

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Reading a case: a TOML file or a resolved case.json, with --set overrides, into a
 checked Case; and writing the resolved case.json that YADE and post-processing read.
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The Case: a run's sections together, and every number derived from them, computed
 in one place (relaxation time, settling velocity, Re, Stokes number, the DEM's critical
 step, the pile mesh, cell and grain counts, the Courant number).

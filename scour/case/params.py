@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """How a case parameter is declared: unit, default, allowed range or choices, meaning.
 
 A section is a frozen dataclass whose fields are made with si(); Section.from_dict

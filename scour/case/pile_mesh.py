@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 r"""The O-grid mesh of a circular pile standing on the bed of a rectangular channel.
 
 One job: from plain SI arguments (:class:`PileMesh`) check the mesh, lay out its

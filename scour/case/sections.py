@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The case sections, one dataclass each, every parameter declared once with its unit,
 range and meaning (scour/case/params.py). A case file is TOML with one table per
 section; keys carry their unit in their name (``diameter_m``, ``mu_Pa_s``).

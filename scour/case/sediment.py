@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Sediment numbers of a scour case: Shields number, its critical value, Re_D, D/d50.
 
 Far-field bed shear: the rough-bed log law over the water depth h above the bed,

@@ -1,2 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The bottom layer: errors, atomic writes, paths, process lifeline, checkpoint names,
 tables. Stdlib only (YADE's Python imports it); imports nothing else of the project."""

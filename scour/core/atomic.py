@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Atomic file writes (stdlib only; YADE's Python imports it too): a crash mid-write
 leaves the previous file, never half of a new one."""
 from __future__ import annotations

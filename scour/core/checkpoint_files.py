@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """File names of the DEM checkpoints in RUN/yade/checkpoints, for YADE and the CLI.
 
 <t>.yade is YADE's uncompressed binary archive of the scene, beside <t>.json with the

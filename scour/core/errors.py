@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The two errors the command line turns into a one-line message.
 
 CaseError: bad input, refused before anything is launched (exit code 2).

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """A run's processes die with the process that started them (Linux).
 
 Killing `scour run` (SIGKILL, an out-of-memory kill, a closed terminal) must not

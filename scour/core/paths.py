@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Where the project's parts live, from the checkout's root, and how a case name resolves."""
 from __future__ import annotations
 

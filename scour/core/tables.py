@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Summary tables of validations and benchmarks: one CSV and one markdown writer."""
 from __future__ import annotations
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The OpenFOAM layer: every PyFoam user and OpenFOAM file writer or reader.
 
     render_foam.py    the fluid case of a run: system/, constant/ (couplingProperties)

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """system/blockMeshDict of a pile channel (scour/case/pile_mesh.py's O-grid), through
 PyFoam's FoamFileGenerator like the other dictionaries (scour/foam/render_foam.py)."""
 from __future__ import annotations

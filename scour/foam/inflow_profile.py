@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Developed turbulent open-channel inflow over a smooth bed: U(z), k(z), omega(z).
 
 Velocity: the smooth-wall law of the wall, in two layers that meet continuously,

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Case description -> a DPMFoam case (OpenFOAM v1912's own Euler-Lagrange solver).
 
 For `scour bench settling`: the same box, mesh, fluid, sphere, start point, gravity,

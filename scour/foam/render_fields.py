@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Initial and boundary fields (0/) and the turbulence model (constant/turbulenceProperties).
 
 Boundary conditions follow each patch's role, not its name, so the closed box of

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Case description -> OpenFOAM case directory (the only module that knows PyFoam).
 
 Values come from scour.case only; schemes and linear-solver settings that are not

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The launch layer: a checked case becomes a run directory and a running job.
 
     environment.py  OpenFOAM's environment, the solver binary, versions, tool runs

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """What a launch needs from the machine: OpenFOAM's environment from our build, the solver
 binary, the yadeimport link, the versions a run records, and a tool run with its log."""
 from __future__ import annotations

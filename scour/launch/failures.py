@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """What a failed run's output says: which side died or blew up, and where to look."""
 from __future__ import annotations
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """What a finished run leaves and says: a sand-bed run's metrics and bed files
 (postproc/scour_run.py), the VTK export of the others, and the closing lines."""
 from __future__ import annotations

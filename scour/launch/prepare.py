@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """A run directory from a case: case.json, the OpenFOAM case and its mesh, the sand bed
 (deposited once per parameter set and cached in runs/beds/), the decomposition."""
 from __future__ import annotations

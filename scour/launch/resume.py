@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Continuing a killed sand-bed run from the newest checkpoint that both sides hold whole."""
 from __future__ import annotations
 

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Build a run directory from a case and launch the MPMD job YADE : scourFoam.
 
     run dir/

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The study layer: parameter sweeps over ordinary runs.
 
     spec.py       a study file (TOML or CSV) -> checked, expanded runs

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Aggregation of a parameter study (scour/study/sweep.py): results.csv, plots, bed profiles.
 
 OUT/results.csv, one row per run (SI units):

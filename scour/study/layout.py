@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Where a study's runs live and what state each is in.
 
 Each run is an ordinary run directory OUT/runs/<run_id>/ (case.json, metrics.json,

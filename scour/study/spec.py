@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """A parameter study's description: `scour sweep STUDY` reads and expands it (issue 7).
 
 A study is a base case plus the case keys to vary, as TOML (cases/studies/<name>/

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """Running a study's runs: concurrency fitted to the machine, progress and ETA, and
 `scour sweep` itself (list, run, collect). Each run is its own `python3 -m scour run`
 process in the sweep's process group, so a crash of one run cannot stop the sweep,

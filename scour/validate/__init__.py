@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """The validation layer: runs compared with experiments.
 
     settling.py    ten Cate et al. (2002) E1-E4

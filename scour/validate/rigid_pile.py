@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour validate rigid-pile`: Roulund et al. (2005) rigid-bed pile flow on a mesh series.
 
 Each level is cases/rigid-pile with the O-grid of scour.case.pile_mesh.roulund_preset(level)

@@ -1,3 +1,5 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
 """`scour validate settling`: the ten Cate et al. (2002) cases E1-E4 with one model setting.
 
 Each case is cases/tencate2002/case.toml with only the fluid (rho_f, mu_f from
