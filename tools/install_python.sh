@@ -4,7 +4,8 @@
 set -euo pipefail
 PY=/usr/bin/python3
 need=()
-for mod in PyFoam:PyFoam pyvista:pyvista pytest:pytest matplotlib:matplotlib; do
+# cffconvert: validates CITATION.cff against the CFF schema (tests/unit/test_citation.py).
+for mod in PyFoam:PyFoam pyvista:pyvista pytest:pytest matplotlib:matplotlib cffconvert:cffconvert; do
     imp=${mod%%:*}; pkg=${mod##*:}
     "$PY" -c "import $imp" 2>/dev/null || need+=("$pkg")
 done
