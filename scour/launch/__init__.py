@@ -4,7 +4,8 @@
 
     environment.py  OpenFOAM's environment, the solver binary, versions, tool runs
     prepare.py      the run directory: case.json, the OpenFOAM case, mesh, bed, decomposition
-    failures.py     which side died or blew up, from the job's output and logs
+    processes.py    a running job's processes from /proc: which rank, stopped or not, SIGKILL
+    failures.py     which side died, blew up or hung, from the job's output, logs and processes
     run.py          the MPMD job YADE : scourFoam (or the fluid alone), watched to its end
     resume.py       continuing a killed run from its newest consistent checkpoint
 """

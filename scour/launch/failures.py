@@ -4,9 +4,12 @@
 from __future__ import annotations
 
 import re
+import time
 from pathlib import Path
 
 from scour.core import checkpoint_files
+
+from .processes import Proc
 
 _DEATH = re.compile(r"rank (\d+) with PID (\d+) on node \S+ (exited on signal (\d+)|"
                     r"exited with status (\d+)|returned a non-zero exit code)")
@@ -40,6 +43,8 @@ def explain_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
     blown = blowup(output, run_dir)
     if blown:
         return blown + f". Logs: {run_dir}/log.yade, {run_dir}/log.scourFoam.*"
+    if isinstance(stalled, str):
+        return stalled
     if stalled:
         return ("the coupled job stalled (no output from either side) and was killed; "
                 f"see {run_dir}/log.yade and {run_dir}/log.scourFoam.*")
@@ -71,8 +76,82 @@ def explain_fluid_failure(rc: int, output: str, run_dir: Path, stalled: bool) ->
     blown = blowup(output, run_dir)
     if blown:
         return blown.split("; ")[0] + f". Log: {run_dir}/log.scourFoam"
+    if isinstance(stalled, str):
+        return stalled
     if stalled:
         return f"the solver stalled (no output) and was killed; see {run_dir}/log.scourFoam"
     i = output.find("FOAM FATAL")
     detail = (" " + " ".join(output[i:i + 600].split())) if i >= 0 else ""
     return f"scourFoam exited with {rc}.{detail} Log: {run_dir}/log.scourFoam"
+
+
+def _side(p: Proc, fluid_only: bool) -> str:
+    if p.role == "yade":
+        return f"YADE (world rank {p.rank if p.rank is not None else 0}, PID {p.pid})"
+    if p.role == "fluid":
+        where = f"world rank {p.rank}, " if p.rank is not None and not fluid_only else ""
+        return f"the fluid solver ({where}PID {p.pid})"
+    if p.role == "mpiexec":
+        return f"mpiexec (PID {p.pid})"
+    return f"process {p.pid} ({p.cmd[:80]})"
+
+
+def _log(p: Proc, run_dir: Path, pipe_log: str, fluid_only: bool):
+    """The log p writes to, or None (mpiexec's own lines go to pipe_log too)."""
+    if p.role == "fluid" and not fluid_only:
+        return run_dir / f"log.scourFoam.{p.rank if p.rank is not None else 1}"
+    if p.role in ("yade", "fluid", "mpiexec"):
+        return run_dir / pipe_log
+    return None
+
+
+def explain_stall(procs: list, run_dir: Path, pipe_log: str, pipe_last: float,
+                  timeout_s: float, fluid_only: bool, now: float | None = None) -> str:
+    """Why the job went quiet, from its processes at the moment of the stall (procs,
+    processes.of_job) and when each log last grew. pipe_log: the log of the
+    launcher's pipe (YADE's and mpiexec's output, or a lone solver's), whose last
+    line came at pipe_last (time.time()). A process in state T was stopped (SIGSTOP,
+    Ctrl-Z, a debugger) and the other side waited on it; with none stopped, the job
+    hung inside, and which side printed last is the lead."""
+    now = time.time() if now is None else now
+    what = "the solver" if fluid_only else "the coupled job"
+    procs = [p for p in procs if p.role != "other" or p.stopped]
+
+    def last_line(p):
+        log = _log(p, run_dir, pipe_log, fluid_only)
+        if log is None:
+            return None, None
+        if log.name == pipe_log:
+            return log, pipe_last
+        try:
+            return log, log.stat().st_mtime
+        except OSError:
+            return log, None
+
+    def when(t):
+        return (f"at {time.strftime('%H:%M:%S', time.localtime(t))}, {now - t:.1f} s before "
+                f"the kill" if t else "never")
+
+    stopped = [p for p in procs if p.stopped]
+    if stopped:
+        parts = []
+        for p in stopped:
+            log, t = last_line(p)
+            look = f"; look at {log} (its last line {when(t)})" if log else ""
+            parts.append(f"{_side(p, fluid_only)} was stopped (process state {p.state}: a "
+                         f"SIGSTOP, a Ctrl-Z or a debugger){look}")
+        others = "" if fluid_only else ", and the other side waited on it"
+        return (f"{what} stalled: " + "; ".join(parts) + f"{others}. Nothing was printed for "
+                f"{timeout_s:g} s, so the job was killed (SIGKILL, which ends a stopped "
+                "process too)")
+    sides = [p for p in procs if p.role in ("yade", "fluid")]
+    if not sides:
+        return (f"{what} stalled (no output for {timeout_s:g} s) and was killed; none of its "
+                f"ranks was left to look at; see the logs in {run_dir}")
+    seen = sorted(((last_line(p), p) for p in sides), key=lambda x: -(x[0][1] or 0.0))
+    lines = [f"{_side(p, fluid_only)}, {p.state_words}, printed "
+             + ("last " if i == 0 and len(seen) > 1 else "") + f"{when(t)} ({log})"
+             for i, ((log, t), p) in enumerate(seen)]
+    return (f"{what} stalled (no output for {timeout_s:g} s) and was killed; none of its "
+            "processes had been stopped, so it hung inside (a deadlock, or a wait that never ended): "
+            + "; ".join(lines))

@@ -25,8 +25,9 @@ from scour.core.atomic import write_json
 from scour.core.errors import RunError
 from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS
 
+from . import processes
 from .environment import foam_env, run_tool, solver_binary, versions, yadeimport_link
-from .failures import explain_failure, explain_fluid_failure
+from .failures import explain_failure, explain_fluid_failure, explain_stall
 from .prepare import prepare
 
 YADE_SCRIPT = YADE_SCRIPTS / "run_coupled.py"
@@ -131,8 +132,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
                           default=0.0)
         quiet = time.time() - max(last[0], fluid_mtime)
         if quiet > case.run.stall_timeout_s:
-            stalled = True
-            os.killpg(proc.pid, signal.SIGKILL)
+            stalled = _end_stalled(proc.pid, run_dir, log_name, last[0], case)
             break
     rc = proc.wait()
     reader.join(timeout=5)
@@ -147,6 +147,28 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
                 rc, "".join(lines), run_dir, stalled))
         raise RunError("run failed: " + explain_failure(rc, "".join(lines), run_dir, stalled))
     return record
+
+
+def _end_stalled(root: int, run_dir: Path, log_name: str, last_line: float,
+                 case: case_mod.Case) -> str:
+    """Kill a job that went quiet; returns the message naming the side that hung.
+
+    Its processes are read before the kill (a stopped one is in state T). mpiexec's
+    process group does not hold the ranks (each has its own group), so every process
+    of the job is sent SIGKILL by PID too: a stopped rank would hold a SIGTERM until
+    continued, and a rank whose lifeline failed would outlive mpiexec."""
+    procs = processes.of_job(root)
+    why = explain_stall(procs, run_dir, log_name, last_line, case.run.stall_timeout_s,
+                        case.fluid_only)
+    try:
+        os.killpg(root, signal.SIGKILL)
+    except OSError:
+        pass
+    left = processes.kill(procs)
+    if left:
+        why += "; still alive 5 s after SIGKILL: " + ", ".join(
+            f"PID {p.pid} ({p.state_words})" for p in left)
+    return why
 
 
 class _FluidProgress:
