@@ -11,11 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-try:  # Python >= 3.11
-    import tomllib
-except ModuleNotFoundError:  # pragma: no cover
-    tomllib = None
-
+from scour.core import files
 from scour.core.atomic import write_json
 from scour.core.errors import CaseError
 
@@ -24,17 +20,27 @@ from .model import Case
 from .sections import SECTIONS
 
 
+def parse_value(raw: str):
+    """An override's value: JSON (numbers, true/false, lists, "strings"; NaN and Infinity
+    parse too and are refused by the declaration's checks), else the bare string (such
+    as DiFelice)."""
+    try:
+        return json.loads(raw)
+    except (ValueError, RecursionError):   # JSONDecodeError, a 5000-digit integer, ...
+        return raw
+
+
 def set_dotted(data: dict, key: str, raw: str) -> None:
     if "." not in key:
         raise CaseError(f"override {key!r} must be section.key=value")
     sec, name = key.split(".", 1)
     if sec not in SECTIONS:
         raise CaseError(f"override {key!r}: unknown section {sec!r}; known: {sorted(SECTIONS)}")
-    try:
-        value = json.loads(raw)
-    except json.JSONDecodeError:
-        value = raw  # a bare string such as DiFelice
-    data.setdefault(sec, {})[name] = value
+    table = data.setdefault(sec, {})
+    if not isinstance(table, dict):
+        raise CaseError(f"override {key!r}: the case's {sec} = {table!r} is not a table")
+    # type and range are checked with the rest of the case (Section.from_dict)
+    table[name] = parse_value(raw)
 
 
 def from_dict(data: dict, name: str = "case", cross_checks: bool = True) -> Case:
@@ -44,7 +50,9 @@ def from_dict(data: dict, name: str = "case", cross_checks: bool = True) -> Case
     data = dict(data)
     data.pop("derived", None)
     name = data.pop("name", name)
-    unknown = sorted(set(data) - set(SECTIONS))
+    if not isinstance(name, str) or not name.strip():
+        raise CaseError(f"name = {name!r} must be a non-empty string")
+    unknown = sorted(str(k) for k in set(data) - set(SECTIONS))
     if unknown:
         raise CaseError(f"unknown section(s) {unknown}; known: {sorted(SECTIONS)}")
     parts = {sec: cls.from_dict(sec, data.get(sec, {})) for sec, cls in SECTIONS.items()}
@@ -73,9 +81,7 @@ def _case_file(path: Path) -> Path:
 def read_toml(path: Path, _chain: tuple = ()) -> dict:
     """A TOML case file with its `base` chain merged in; `name` is left as this file
     sets it (a base's name is not inherited)."""
-    if tomllib is None:  # pragma: no cover
-        raise CaseError("reading TOML needs Python >= 3.11")
-    data = tomllib.loads(path.read_text())
+    data = files.read_toml(path, "case file")
     base = data.pop("base", None)
     if base is None:
         return data
@@ -83,7 +89,7 @@ def read_toml(path: Path, _chain: tuple = ()) -> dict:
         raise CaseError(f"case file {path}: base must be a path string, not {base!r}")
     chain = _chain + (path.resolve(),)
     bpath = _case_file(path.parent / base)
-    if not bpath.exists():
+    if not bpath.is_file():
         raise CaseError(f"case file {path}: base {bpath} does not exist")
     if bpath.resolve() in chain:
         raise CaseError(f"case file {path}: base {bpath} is a cycle "
@@ -100,10 +106,8 @@ def load(path, overrides=()) -> Case:
     overrides: iterable of "section.key=value" strings (values parsed as JSON).
     """
     path = _case_file(Path(path))
-    if not path.exists():
-        raise CaseError(f"case file {path} does not exist")
     if path.suffix == ".json":
-        data = json.loads(path.read_text())
+        data = files.read_json(path, "case file")
     else:
         data = read_toml(path)
     name = data.pop("name", path.parent.name if path.name == "case.toml" else path.stem)

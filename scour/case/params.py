@@ -3,8 +3,9 @@
 """How a case parameter is declared: unit, default, allowed range or choices, meaning.
 
 A section is a frozen dataclass whose fields are made with si(); Section.from_dict
-builds one from a TOML table, refusing unknown keys and values outside their range
-with the parameter, the value and the range. Stdlib only (YADE imports it).
+builds one from a TOML table, refusing unknown keys, values of the wrong type (the
+field's annotation: float, int, bool, str, list) and values outside their range, with
+the parameter, the value and the range. Stdlib only (YADE imports it).
 """
 from __future__ import annotations
 
@@ -54,29 +55,125 @@ def _check_scalar(name: str, value, m) -> None:
                         f"{_range_text(m)}{unit}")
 
 
+def _kind(f) -> str:
+    """The declared type of a field: float, int, bool, str or list (the annotation)."""
+    t = f.type if isinstance(f.type, str) else getattr(f.type, "__name__", str(f.type))
+    return t
+
+
+def _default(f):
+    return f.default_factory() if f.default_factory is not dataclasses.MISSING else f.default
+
+
+_TYPE_WORDS = {"float": "a number", "int": "an integer", "bool": "true or false",
+               "str": "a string"}
+
+
+def _what(value) -> str:
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, int):
+        return "an integer"
+    if isinstance(value, float):
+        return "a decimal number"
+    return f"a {type(value).__name__}"
+
+
+def _want(kind: str, m) -> str:
+    """'a number in (0.0, 1.0] m', 'a string, one of ...', 'true or false'."""
+    text = _TYPE_WORDS[kind]
+    if m["choices"]:
+        return f"{text}, {_range_text(m)}"
+    if kind in ("float", "int") and (m["lo"] is not None or m["hi"] is not None):
+        unit = f" {m['unit']}" if m["unit"] not in ("", "1") else ""
+        return f"{text} in {_range_text(m)}{unit}"
+    return f"{text} (finite)" if kind == "float" else text
+
+
+def _scalar(name: str, value, kind: str, m):
+    """value as the declared scalar kind (an int is a float), or a CaseError."""
+    ok = {"float": isinstance(value, (int, float)), "int": isinstance(value, int),
+          "bool": isinstance(value, bool), "str": isinstance(value, str)}[kind]
+    if kind != "bool" and isinstance(value, bool):
+        ok = False
+    if not ok:
+        raise CaseError(f"{name} = {value!r} is {_what(value)}: must be {_want(kind, m)}")
+    if kind == "float":
+        if isinstance(value, int):
+            try:
+                value = float(value)
+            except OverflowError:
+                raise CaseError(f"{name} = {value!r} is too large: must be "
+                                f"{_want(kind, m)}") from None
+        if not math.isfinite(value):
+            raise CaseError(f"{name} = {value!r} is not a finite number: must be "
+                            f"{_want(kind, m)}")
+    return value
+
+
+def _coerce(name: str, value, f):
+    """The value of field f checked for its declared type (list: length and element type)."""
+    kind, m = _kind(f), f.metadata
+    if kind != "list":
+        return _scalar(name, value, kind, m)
+    default = _default(f)
+    elem = "int" if default and all(type(x) is int for x in default) else "float"
+    if not isinstance(value, list) or len(value) != len(default):
+        raise CaseError(f"{name} = {value!r} must be a list of {len(default)} "
+                        f"{'integers' if elem == 'int' else 'numbers'} like {default!r}")
+    # elements keep their JSON/TOML type (an int stays an int: case.json is unchanged)
+    for k, v in enumerate(value):
+        _scalar(f"{name}[{k}]", v, elem, m)
+    return list(value)
+
+
+def allowed_range(lo, hi, unit: str = "", fmt: str = ".4g", lo_open: bool = False,
+                  hi_open: bool = False, empty: str = "") -> str:
+    """'allowed range [lo, hi] unit' for bounds computed from other parameters; when no
+    value fits (hi below lo, or not a finite pair) it says so instead of printing an empty
+    or reversed range. empty: why nothing fits, in words."""
+    u = f" {unit}" if unit else ""
+    fits = (math.isfinite(lo) and math.isfinite(hi)
+            and (lo < hi or (lo == hi and not (lo_open or hi_open))))
+    if not fits:
+        why = f": {empty}" if empty else ""
+        return (f"no value fits (the lower bound {lo:{fmt}}{u} is not below the upper bound "
+                f"{hi:{fmt}}{u}){why}")
+    return (f"allowed range {'(' if lo_open else '['}{lo:{fmt}}, {hi:{fmt}}"
+            f"{')' if hi_open else ']'}{u}")
+
+
 class Section:
-    """Base of the case sections: construction from a dict and range checks."""
+    """Base of the case sections: construction from a dict, type and range checks."""
+
+    @classmethod
+    def coerce(cls, section: str, name: str, value):
+        """One key's value checked against its declaration: the key must be known and the
+        value of the declared type (a float takes an int or a float, not a bool or a
+        string; an int an int; a bool a bool; a str a str; a list a list of the declared
+        length and element type), finite where a number is meant. Returns the value
+        (an int given for a float becomes a float)."""
+        known = {f.name: f for f in fields(cls)}
+        if name not in known:
+            raise CaseError(f"[{section}] unknown key {name!r}; known: {sorted(known)}")
+        return _coerce(f"{section}.{name}", value, known[name])
 
     @classmethod
     def from_dict(cls, section: str, data: dict):
-        known = {f.name: f for f in fields(cls)}
-        unknown = sorted(set(data) - set(known))
+        if not isinstance(data, dict):
+            raise CaseError(f"[{section}] = {data!r} is {_what(data)}: must be a table of "
+                            f"keys")
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(str(k) for k in set(data) - known)
         if unknown:
             raise CaseError(f"[{section}] unknown key(s) {unknown}; known: {sorted(known)}")
-        kwargs = {}
-        for name, f in known.items():
-            if name not in data:
-                continue
-            value = data[name]
-            default = (f.default_factory() if f.default_factory is not dataclasses.MISSING
-                       else f.default)
-            if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
-                value = float(value)
-            if isinstance(default, list) and not isinstance(value, list):
-                raise CaseError(f"{section}.{name} = {value!r} must be a list like {default!r}")
-            if isinstance(default, list) and len(value) != len(default):
-                raise CaseError(f"{section}.{name} = {value!r} must have {len(default)} entries")
-            kwargs[name] = value
+        kwargs = {name: cls.coerce(section, name, value) for name, value in data.items()}
         obj = cls(**kwargs)
         obj.check(section)
         return obj
@@ -92,4 +189,3 @@ class Section:
         return {f.name: dict(value=getattr(self, f.name), unit=f.metadata["unit"],
                              range=_range_text(f.metadata), doc=f.metadata["doc"])
                 for f in fields(self)}
-
