@@ -12,6 +12,7 @@ from __future__ import annotations
 from scour.core.errors import CaseError
 
 from . import guards
+from .params import allowed_range
 
 
 def check(case) -> None:
@@ -79,33 +80,45 @@ def check_sand_bed(case) -> None:
         raise CaseError(f"grains.rho_kg_m3 = {g.rho_kg_m3:g} kg/m3 is not above "
                         f"fluid.rho_kg_m3 = {case.fluid.rho_kg_m3:g} kg/m3: such grains "
                         f"float, no bed can be deposited (allowed: rho_grains > rho_fluid)")
+    thick = allowed_range(3 * g.diameter_m, 0.8 * d.max_m[2], "m", "g", hi_open=True,
+                          empty=f"3 grain layers (3 d50) must stay below 80 % of "
+                                f"domain.max_m[2] = {d.max_m[2]:g} m: smaller grains or a "
+                                f"deeper channel")
     if s.bed_thickness_m < 3 * g.diameter_m * (1 - 1e-9):
         raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m is thinner than "
-                        f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): allowed range "
-                        f"[{3 * g.diameter_m:g}, {d.max_m[2]:g}) m")
+                        f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): {thick}")
     if s.bed_thickness_m >= 0.8 * d.max_m[2]:
         raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m leaves under "
-                        f"20 % of domain.max_m[2] = {d.max_m[2]:g} m for the water above")
+                        f"20 % of domain.max_m[2] = {d.max_m[2]:g} m for the water above: "
+                        f"{thick}")
     x0, x1 = s.bed_x_range_m
     if not (0.0 <= x0 < x1 <= d.max_m[0]):
         raise CaseError(f"scene.bed_x_range_m = {s.bed_x_range_m} m must satisfy "
                         f"0 <= x0 < x1 <= domain.max_m[0] = {d.max_m[0]:g} m")
     R = 0.5 * case.pile.diameter_m
     if not (x0 + R + 2 * g.diameter_m <= case.pile.x_m <= x1 - R - 2 * g.diameter_m):
+        fit = allowed_range(x0 + R + 2 * g.diameter_m, x1 - R - 2 * g.diameter_m, "m",
+                            empty=f"the bed is shorter than the pile plus 2 d50 on each side "
+                                  f"(pile.diameter_m + 4 d50 = "
+                                  f"{case.pile.diameter_m + 4 * g.diameter_m:.4g} m): a longer "
+                                  f"bed or a smaller pile")
         raise CaseError(f"pile.x_m = {case.pile.x_m:g} m puts the pile outside the bed "
-                        f"scene.bed_x_range_m = {s.bed_x_range_m} m: allowed range "
-                        f"[{x0 + R + 2 * g.diameter_m:.4g}, {x1 - R - 2 * g.diameter_m:.4g}] m")
+                        f"scene.bed_x_range_m = {s.bed_x_range_m} m: {fit}")
     if not case.pile.diameter_m + 2 * g.diameter_m < d.max_m[1] - d.min_m[1]:
         W = d.max_m[1] - d.min_m[1]
+        fit = (f"allowed below {W - 2 * g.diameter_m:.4g} m (2 d50 of bed beside it)"
+               if W - 2 * g.diameter_m > 0 else
+               f"no pile fits: the channel is not wider than 2 d50 = {2 * g.diameter_m:.4g} m")
         raise CaseError(f"pile.diameter_m = {case.pile.diameter_m:g} m leaves no room for "
-                        f"grains across the channel width domain.max_m[1] = {W:g} m: "
-                        f"allowed below {W - 2 * g.diameter_m:.4g} m (2 d50 of bed beside it)")
+                        f"grains across the channel width domain.max_m[1] = {W:g} m: {fit}")
     if not s.frozen_depth_m < s.bed_thickness_m and s.frozen_depth_m != 0:
         raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m must be below "
                         f"scene.bed_thickness_m = {s.bed_thickness_m:g} m")
     if 0 < s.frozen_depth_m < 2 * g.diameter_m:
+        deep = allowed_range(2 * g.diameter_m, s.bed_thickness_m, "m", "g", hi_open=True,
+                             empty="the bed is not thicker than 2 d50")
         raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m freezes grains within "
-                        f"2 d50 of the surface: allowed 0 or >= {2 * g.diameter_m:g} m")
+                        f"2 d50 of the surface: allowed 0, or {deep.replace('allowed ', '')}")
     tile = s.bed_tile_m
     if len(tile) != 2 or (any(tile) and not all(t >= 10 * g.diameter_m for t in tile)):
         raise CaseError(f"scene.bed_tile_m = {tile} m: two lengths [Lx, Ly], each at least "

@@ -27,6 +27,7 @@ from scour.core.errors import CaseError
 
 from . import lag_stability
 from .cell_volumes import kernel_volume_m3, smallest_cell_volume_m3
+from .params import allowed_range
 
 
 @dataclass(frozen=True)
@@ -45,7 +46,7 @@ def _dem_step(case) -> list:
                     f"coupling.dt_fluid_s / coupling.dem_steps_per_exchange = {c.dt_dem_s:.4g} s "
                     f"(the DEM step) is above the DEM critical step {crit:.4g} s "
                     f"(0.3 * 2/omega_n for grains.contact_time_s = {g.contact_time_s:g} s): "
-                    f"allowed range (0, {crit:.4g}] s; raise "
+                    f"{allowed_range(0.0, crit, 's', lo_open=True)}; raise "
                     f"coupling.dem_steps_per_exchange or grains.contact_time_s")]
 
 
@@ -66,7 +67,8 @@ def _relaxation_time(case) -> list:
         return [Finding("relaxation_time", "refuse",
                         f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the lagged "
                         f"drag exchange {basis}: the slip grows by {-r.factor:.3g}x and flips sign "
-                        f"every exchange; allowed range (0, {r.dt_limit_s:.4g}) s")]
+                        f"every exchange; "
+                        f"{allowed_range(0.0, r.dt_limit_s, 's', lo_open=True, hi_open=True)}")]
     if r.factor < RINGING_WARN:
         return [Finding("relaxation_time", "warn",
                         f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is {c.dt_fluid_s / r.dt_limit_s:.2f} "
@@ -85,8 +87,8 @@ def _cfl(case) -> list:
     return [Finding("cfl", "refuse",
                     f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s gives a Courant number "
                     f"{co:.3g} (velocity scale {u:.3g} m/s, cell {dx:.3g} m), "
-                    f"above run.cfl_max = {case.run.cfl_max} (PISO); allowed range "
-                    f"(0, {case.run.cfl_max * dx / u:.4g}] s")]
+                    f"above run.cfl_max = {case.run.cfl_max} (PISO); "
+                    f"{allowed_range(0.0, case.run.cfl_max * dx / u, 's', lo_open=True)}")]
 
 
 def _cell_grain(case) -> list:

@@ -136,11 +136,10 @@ def _coerce(name: str, value, f):
 def allowed_range(lo, hi, unit: str = "", fmt: str = ".4g", lo_open: bool = False,
                   hi_open: bool = False, empty: str = "") -> str:
     """'allowed range [lo, hi] unit' for bounds computed from other parameters; when no
-    value fits (hi below lo, or not a finite pair) it says so instead of printing an empty
+    value fits (hi below lo, or a NaN bound) it says so instead of printing an empty
     or reversed range. empty: why nothing fits, in words."""
     u = f" {unit}" if unit else ""
-    fits = (math.isfinite(lo) and math.isfinite(hi)
-            and (lo < hi or (lo == hi and not (lo_open or hi_open))))
+    fits = lo < hi or (lo == hi and not (lo_open or hi_open))     # False for a NaN
     if not fits:
         why = f": {empty}" if empty else ""
         return (f"no value fits (the lower bound {lo:{fmt}}{u} is not below the upper bound "

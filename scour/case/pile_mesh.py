@@ -63,6 +63,8 @@ from typing import Optional
 
 from scour.core.errors import CaseError
 
+from .params import allowed_range
+
 #: The O-grid square must keep at least this gap (times D) to every channel boundary.
 MIN_GAP_OVER_D = 0.25
 
@@ -141,6 +143,13 @@ def _bad(name, value, unit, allowed, why="is outside the allowed range", context
                         + (f" {context}" if context else ""))
 
 
+def _fit(name, value, lo, hi, why, context):
+    """A bound computed from other parameters: the range, or that nothing fits."""
+    raise PileMeshError(f"PileMesh.{name} = {value!r} m {why} "
+                        f"{allowed_range(lo, hi, 'm', '.6g', empty='the pile is too large')} "
+                        f"{context}")
+
+
 def _finite(name, v, unit):
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
         raise PileMeshError(f"PileMesh.{name} = {v!r} must be a finite number ({unit or '1'})")
@@ -183,15 +192,12 @@ def check(pm: PileMesh) -> None:
            f"the O-grid square of half-width {a:.6g} m must stay {MIN_GAP_OVER_D} D = "
            f"{gap:.6g} m inside the channel)")
     if lo > hi:
-        _bad("L_m", pm.L_m, "m", f"[{2 * (a + gap):.6g}, 10000.0]",
-             "is too short for the pile: allowed range", ctx)
+        _fit("L_m", pm.L_m, 2 * (a + gap), _POS["L_m"], "is too short for the pile:", ctx)
     if not lo <= pm.x_m <= hi:
-        _bad("x_m", pm.x_m, "m", f"[{lo:.6g}, {hi:.6g}]",
-             "puts the pile's O-grid outside the channel: allowed range",
+        _fit("x_m", pm.x_m, lo, hi, "puts the pile's O-grid outside the channel:",
              f"for L_m = {pm.L_m!r} m {ctx}")
     if pm.W_m < 2 * (a + gap):
-        _bad("W_m", pm.W_m, "m", f"[{2 * (a + gap):.6g}, 10000.0]",
-             "is too narrow for the pile: allowed range", ctx)
+        _fit("W_m", pm.W_m, 2 * (a + gap), _POS["W_m"], "is too narrow for the pile:", ctx)
 
 
 # ---- grading arithmetic (blockMesh's simpleGrading: geometric cells) ----------------
