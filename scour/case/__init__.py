@@ -19,8 +19,9 @@ Imports go one way, down this list; nothing here imports the layers above.
 """
 from scour.core.errors import CaseError
 
-from .load import from_dict, load, save_json, set_dotted
+from .load import from_dict, load, parse_value, save_json, set_dotted
 from .model import Case
 from .sections import SECTIONS
 
-__all__ = ["Case", "CaseError", "SECTIONS", "from_dict", "load", "save_json", "set_dotted"]
+__all__ = ["Case", "CaseError", "SECTIONS", "from_dict", "load", "parse_value", "save_json",
+           "set_dotted"]

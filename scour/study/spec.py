@@ -30,20 +30,20 @@ from __future__ import annotations
 import csv
 import itertools
 import json
+import math
 import re
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
-try:
-    import tomllib
-except ModuleNotFoundError:  # pragma: no cover
-    tomllib = None
-
 from scour import case as case_mod
+from scour.case.params import allowed_range
+from scour.core import files
 from scour.core.paths import STUDIES
 
 #: Runs a study may launch without --yes (a guard against an accidental large grid).
 DEFAULT_MAX_RUNS = 16
+#: Values a {start, stop, num} range may expand to.
+MAX_RANGE_NUM = 10000
 
 
 _RANGE_KEYS = {"start", "stop", "num"}
@@ -119,31 +119,32 @@ def _flatten(d: dict, prefix: str = "") -> dict:
 
 
 def _parse_value(raw: str):
-    raw = raw.strip()
-    try:
-        return json.loads(raw)
-    except json.JSONDecodeError:
-        return raw                      # a bare string such as DiFelice
+    return case_mod.parse_value(raw.strip())     # JSON, else a bare string such as DiFelice
 
 
 def _read_toml(path: Path) -> dict:
-    if tomllib is None:  # pragma: no cover
-        raise Err("reading TOML needs Python >= 3.11")
-    try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as e:
-        raise Err(f"study {path}: not valid TOML: {e}") from None
+    data = files.read_toml(path, "study")
     unknown = sorted(set(data) - {"study", "set", "vary", "ranges"})
     if unknown:
         raise Err(f"study {path}: unknown table(s) {unknown}; known: study, set, vary, ranges")
+    for t in ("study", "set", "vary", "ranges"):
+        if not isinstance(data.get(t, {}), dict):
+            raise Err(f"study {path}: {t} = {data[t]!r} must be a table [{t}]")
     return {"study": data.get("study", {}), "set": _flatten(data.get("set", {})),
             "vary": _flatten(data.get("vary", {})), "ranges": _flatten(data.get("ranges", {})),
             "rows": None}
 
 
 def _read_csv(path: Path) -> dict:
+    try:
+        return _parse_csv(path, files.read_text(path, "study"))
+    except csv.Error as e:
+        raise Err(f"study {path}: not a readable CSV table: {e}") from None
+
+
+def _parse_csv(path: Path, text: str) -> dict:
     settings, lines = {}, []
-    for line in path.read_text().splitlines():
+    for line in text.splitlines():
         s = line.strip()
         if s.startswith("#"):
             m = re.match(r"#\s*([A-Za-z_]+)\s*=\s*(.+)$", s)
@@ -170,6 +171,17 @@ def _read_csv(path: Path) -> dict:
 
 
 # ==== checking and expansion =========================================================
+def check_value(key: str, value, where: str):
+    """A study value checked against the case key's declaration (type, finiteness; the
+    same Section.coerce the case loader uses), so a TOML string cannot stand for a number
+    on its way through a --set override."""
+    sec, _, name = key.partition(".")
+    try:
+        return case_mod.SECTIONS[sec].coerce(sec, name, value)
+    except case_mod.CaseError as e:
+        raise Err(f"{where}: {e}") from None
+
+
 def check_key(key: str, where: str) -> None:
     """A study key must name a declared case parameter, section.key."""
     sec, _, name = key.partition(".")
@@ -188,8 +200,12 @@ def _values(key: str, spec, where: str) -> list:
         if extra or not _RANGE_KEYS <= set(spec):
             raise Err(f"{where}: {key} range {spec} must be {{start, stop, num}}")
         a, b, n = spec["start"], spec["stop"], spec["num"]
-        if not (isinstance(n, int) and n >= 1):
-            raise Err(f"{where}: {key} range num = {n!r} must be an integer >= 1")
+        if isinstance(n, bool) or not (isinstance(n, int) and 1 <= n <= MAX_RANGE_NUM):
+            raise Err(f"{where}: {key} range num = {n!r} must be an integer in "
+                      f"[1, {MAX_RANGE_NUM}]")
+        for k, v in (("start", a), ("stop", b)):
+            if not _finite_number(v):
+                raise Err(f"{where}: {key} range {k} = {v!r} must be a finite number")
         if n == 1:
             return [float(a)]
         # 12 significant digits: 0.2 stays 0.2 in the run id, not 0.20000000000000004
@@ -201,15 +217,30 @@ def _values(key: str, spec, where: str) -> list:
     return [spec]                      # one value: a fixed parameter in the table
 
 
+def _finite_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
 def _check_ranges(key: str, values: list, ranges: dict, where: str) -> None:
     if key not in ranges:
         return
     lim = ranges[key]
     if isinstance(lim, dict):
+        extra = sorted(set(lim) - {"min", "max"})
+        if extra:
+            raise Err(f"{where}: [ranges] {key} = {lim!r}: unknown key(s) {extra}; "
+                      f"[lo, hi] or {{min, max}}")
         lim = [lim.get("min"), lim.get("max")]
     if not (isinstance(lim, list) and len(lim) == 2):
         raise Err(f"{where}: [ranges] {key} = {ranges[key]!r} must be [lo, hi]")
     lo, hi = lim
+    for b in (lo, hi):
+        if b is not None and not _finite_number(b):
+            raise Err(f"{where}: [ranges] {key} = {ranges[key]!r}: the bounds must be "
+                      f"finite numbers, not {b!r}")
+    if lo is not None and hi is not None and lo > hi:
+        raise Err(f"{where}: [ranges] {key} = {ranges[key]!r}: "
+                  f"{allowed_range(lo, hi, fmt='g', empty='the declared range is empty')}")
     for v in values:
         if not isinstance(v, (int, float)) or isinstance(v, bool):
             raise Err(f"{where}: {key} = {v!r} is not a number, but [ranges] declares "
@@ -270,6 +301,9 @@ def load_study(name, *, yes: bool = False, base: str | None = None) -> Study:
     if not base:
         raise Err(f"{where}: no base case ([study] base = \"scour-tiny\", or `# base = ...` "
                   f"in a CSV, or --base)")
+    for k in ("base", "mode", "name"):
+        if k in st and not isinstance(st[k], str):
+            raise Err(f"{where}: [study] {k} = {st[k]!r} must be a string")
     base_path = resolve_case(str(base))
     mode = st.get("mode", "grid")
     max_runs = st.get("max_runs", DEFAULT_MAX_RUNS)
@@ -279,7 +313,18 @@ def load_study(name, *, yes: bool = False, base: str | None = None) -> Study:
             raise Err(f"{where}: [study] {k} = {v!r} must be an integer >= 1")
     for key in list(data["set"]) + list(data["vary"]) + list(data["ranges"]):
         check_key(key, where)
+    if mode not in ("grid", "zip", "rows"):
+        raise Err(f"{where}: [study] mode = {mode!r}: 'grid' or 'zip'")
     vary = {k: _values(k, v, where) for k, v in data["vary"].items()}
+    n_runs = (math.prod(len(v) for v in vary.values()) if mode == "grid"
+              else max((len(v) for v in vary.values()), default=0))
+    if n_runs > max_runs and not yes:     # before the combinations are built
+        raise Err(f"{where}: {mode} of {' x '.join(str(len(v)) for v in vary.values())} "
+                  f"= {n_runs} runs is more than max_runs = {max_runs}; pass --yes to "
+                  f"launch them all, or set [study] max_runs")
+    for k, vals in list(vary.items()) + [(k, [v]) for k, v in data["set"].items()]:
+        for v in vals:      # checked only: the values are recorded as the study gives them
+            check_value(k, v, where)
     for k, vals in list(vary.items()) + [(k, [v]) for k, v in data["set"].items()]:
         _check_ranges(k, vals, data["ranges"], where)
     combos = _combos(vary, mode, where)
