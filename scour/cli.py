@@ -16,9 +16,9 @@ from scour.core.paths import resolve_case
 
 def _load(args):
     over = list(args.set or [])
-    if getattr(args, "fluid_ranks", None):
+    if getattr(args, "fluid_ranks", None) is not None:
         over.append(f"run.fluid_ranks={args.fluid_ranks}")
-    if getattr(args, "end_time", None):
+    if getattr(args, "end_time", None) is not None:
         over.append(f"run.end_time_s={args.end_time}")
     return case_mod.load(resolve_case(args.case), over)
 
@@ -34,7 +34,7 @@ def cmd_check(args) -> int:
 
 
 def cmd_run(args) -> int:
-    from scour.launch import finish, resume, run
+    from scour.launch import finish, prepare, resume, run
     if args.resume:
         out = Path(args.resume)
         rec = resume.resume(out)
@@ -43,8 +43,8 @@ def cmd_run(args) -> int:
         if not args.case:
             raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
         c = _load(args)
-        out = Path(args.out) if args.out else (
-            Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+        out = prepare.check_out(args.out if args.out else (
+            Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}"))
         _say(describe.launch_lines(c, out))
         rec = run.launch(c, out)
     _say(finish.finish(c, out, rec))
@@ -89,9 +89,18 @@ def cmd_sweep(args) -> int:
     return sweep.command(args)
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is bad input like any other: one line, exit 2."""
+
+    def error(self, message):
+        raise case_mod.CaseError(f"{message} (see {self.prog} --help)")
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="scour", description=__doc__)
-    sub = ap.add_subparsers(dest="cmd", required=True)
+    ap = _Parser(prog="scour", description=__doc__)
+    ap.add_argument("--debug", action="store_true",
+                    help="show the Python traceback of an error instead of one line")
+    sub = ap.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     for name, fn, help_ in (("check", cmd_check, "validate a case, launch nothing"),
                             ("run", cmd_run, "run a coupled case")):
         p = sub.add_parser(name, help=help_)
@@ -169,12 +178,38 @@ def main(argv=None) -> int:
     w.add_argument("--concurrency", type=int, help="runs at a time (default: the study's)")
     w.add_argument("--base", help="base case (overrides the study's)")
     w.set_defaults(fn=cmd_sweep)
-    args = ap.parse_args(argv)
+    debug = _top_level_debug(sys.argv[1:] if argv is None else argv)
     try:
+        args = ap.parse_args(argv)
         return args.fn(args)
     except case_mod.CaseError as e:
-        print(f"scour: bad input: {e}", file=sys.stderr)
+        if debug:
+            raise
+        print(f"scour: bad input: {_one_line(e)}", file=sys.stderr)
         return 2
     except RunError as e:
+        if debug:
+            raise
         print(f"scour: {e}", file=sys.stderr)
         return 1
+    except Exception as e:     # a bug, not bad input: still one line, the traceback on request
+        if debug:
+            raise
+        print(f"scour: internal error {type(e).__name__}: {_one_line(e)}; rerun with --debug "
+              f"for the traceback", file=sys.stderr)
+        return 1
+
+
+def _top_level_debug(argv) -> bool:
+    """`scour --debug CMD ...`: the flag before the subcommand (known even when the rest
+    of the command line does not parse)."""
+    for a in argv:
+        if a == "--debug":
+            return True
+        if not a.startswith("-"):
+            return False
+    return False
+
+
+def _one_line(e) -> str:
+    return " ".join(str(e).split())

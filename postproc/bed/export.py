@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from scour.core.atomic import write_json, write_text
+from scour.core.errors import CaseError
 
 from ..plots import pyplot, save_fig, tmp_beside
 from .geometry import Grid, Pile
@@ -199,10 +200,11 @@ def export_bed(run_dir, formats=FORMATS, out_dir=None, times: str = "last",
     if isinstance(formats, str):
         formats = [f.strip() for f in formats.split(",") if f.strip()]
     bad = sorted(set(formats) - set(FORMATS))
-    if bad:
-        raise ValueError(f"format(s) {bad} unknown; known: {', '.join(FORMATS)}")
+    if bad or not formats:
+        raise CaseError(f"--format {','.join(formats)!r}: format(s) {bad} unknown; known: "
+                        f"{', '.join(FORMATS)}")
     if times not in ("last", "all"):
-        raise ValueError(f"times = {times!r}: 'last' or 'all'")
+        raise CaseError(f"times = {times!r}: 'last' or 'all'")
     bed = BedRun(run_dir, **options)
     out = Path(out_dir) if out_dir is not None else bed.run_dir / "bed"
     out.mkdir(parents=True, exist_ok=True)

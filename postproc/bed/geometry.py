@@ -39,19 +39,22 @@ def case_dict(case) -> dict:
 def load_case(run_dir) -> dict:
     """The run's case.json, read with scour.case.load (validated); if that refuses it
     (e.g. keys of a newer or older schema), the JSON dict as written."""
-    path = Path(run_dir) / "case.json"
+    from scour import case as case_mod
+    from scour.core import files
+    from scour.core.paths import existing_run
+    path = existing_run(run_dir, "the bed analysis") / "case.json"
     try:
-        from scour import case as case_mod
         return case_mod.load(path).as_dict()
-    except Exception:        # CaseError, or a schema that moved on: the dict as written
-        return json.loads(path.read_text())
+    except case_mod.CaseError:   # a schema that moved on: the dict as written, if it parses
+        return files.read_json(path, "case file")
 
 
 def require_channel(c: dict) -> None:
     """Refuse a case that is not a pile channel: the bed analysis needs its geometry."""
     kind = c.get("domain", {}).get("kind")
     if kind != "pile_channel":
-        raise ValueError(f"case {c.get('name', '?')!r}: domain.kind = {kind!r}; the bed "
+        from scour.core.errors import CaseError     # a ValueError
+        raise CaseError(f"case {c.get('name', '?')!r}: domain.kind = {kind!r}; the bed "
                          f"analysis needs a 'pile_channel' case")
 
 

@@ -81,8 +81,9 @@ class BedRun:
         self.bed_thickness = _bed_thickness(self.case)
         self.snaps = snapshots(self.run_dir)
         if not self.snaps:
-            raise FileNotFoundError(f"{self.run_dir / 'yade' / 'grains'}: no grain snapshots "
-                                    f"(<t>.csv)")
+            from scour.core.errors import CaseError
+            raise CaseError(f"{self.run_dir / 'yade' / 'grains'}: no grain snapshots "
+                            f"(<t>.csv): not a sand-bed run, or it has not written one yet")
         self._z, self.counts = {}, {}
         t0 = self.snaps[0]
         self.initial = t0[1] if t0[0] == 0.0 else None

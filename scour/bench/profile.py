@@ -26,20 +26,21 @@ from . import timings as profile
 
 def _overrides(args) -> list:
     over = list(getattr(args, "set", None) or [])
-    if getattr(args, "end_time", None):
+    if getattr(args, "end_time", None) is not None:
         over.append(f"run.end_time_s={args.end_time}")
     return over
 
 
 def run_profile(target: str, overrides=(), out=None) -> dict:
+    from scour.core.paths import existing_run, resolve_case
     p = Path(target)
-    if p.is_dir() and (p / "case.json").exists():
-        run_dir = p
+    if p.is_dir() and not (p / "case.toml").exists():      # a run directory, or nothing
+        run_dir = existing_run(p, "scour bench profile RUN")
+        case_mod.load(run_dir / "case.json")               # a corrupt one is refused here
     else:
-        from scour.core.paths import resolve_case
-        from scour.launch import run
+        from scour.launch import prepare, run
         c = case_mod.load(resolve_case(target), list(overrides))
-        run_dir = Path(out or f"runs/profile-{c.name}")
+        run_dir = prepare.check_out(out or f"runs/profile-{c.name}")
         print(f"[bench] profile: running {c.name} for {c.run.end_time_s:g} s -> {run_dir}",
               flush=True)
         run.launch(c, run_dir)
@@ -71,9 +72,26 @@ def sweep_case(n_grains: int, fluid_ranks: int = 1, extra=()) -> case_mod.Case:
                 "progress_interval_s": 30.0},
     }
     for ov in extra:
+        if "=" not in ov:
+            raise case_mod.CaseError(f"override {ov!r} must be section.key=value")
         k, v = ov.split("=", 1)
-        case_mod._set_dotted(data, k.strip(), v.strip())
+        case_mod.set_dotted(data, k.strip(), v.strip())
     return case_mod.from_dict(data, name=f"exchange-{n_side * n_side * layers}")
+
+
+def grain_counts(text: str) -> list:
+    """--grains '1000,10000': positive whole grain counts, or a CaseError."""
+    out = []
+    for x in text.split(","):
+        try:
+            n = float(x)
+        except ValueError:
+            n = float("nan")
+        if not (math.isfinite(n) and n >= 1 and n == int(n)):
+            raise case_mod.CaseError(f"--grains {text!r}: {x.strip()!r} is not a whole number "
+                                     f"of grains >= 1")
+        out.append(int(n))
+    return out
 
 
 def run_exchange(counts, out: Path, fluid_ranks: int = 1, extra=(), reuse=False) -> list:
@@ -148,7 +166,7 @@ def command(args) -> int:
         return 0
     out = Path(args.out or "runs/bench-exchange")
     out.mkdir(parents=True, exist_ok=True)
-    counts = [int(float(x)) for x in (args.grains or "1000,10000,100000").split(",")]
+    counts = grain_counts(args.grains or "1000,10000,100000")
     K = getattr(args, "fluid_ranks", None) or 1
     rows = run_exchange(counts, out, fluid_ranks=K, extra=_overrides(args),
                         reuse=getattr(args, "reuse", False))

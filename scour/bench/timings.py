@@ -33,9 +33,12 @@ YADE was computing at the same time.
 """
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
+
+from scour.core import files
+from scour.core.errors import CaseError
+from scour.core.paths import existing_run
 
 DEM_CLASSES = {"ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator"}
 IO_LABELS = {"snapshot", "checkpoint"}
@@ -61,8 +64,8 @@ DEFINITIONS = {
 }
 
 
-class ProfileError(RuntimeError):
-    """The run directory lacks what the profile needs."""
+class ProfileError(CaseError):
+    """The run directory lacks what the profile needs (bad input: exit 2)."""
 
 
 def parse_fluid_log(path: Path) -> dict:
@@ -94,9 +97,7 @@ def _fluid_log(run_dir: Path) -> Path:
 
 
 def analyse(run_dir) -> dict:
-    run_dir = Path(run_dir)
-    if not (run_dir / "case.json").exists():
-        raise ProfileError(f"{run_dir} is not a run directory (no case.json)")
+    run_dir = existing_run(run_dir, "scour bench profile")
     from scour import case as case_mod
     case = case_mod.load(run_dir / "case.json")
     fl = parse_fluid_log(_fluid_log(run_dir))
@@ -110,7 +111,7 @@ def analyse(run_dir) -> dict:
     if not ex or not steps:
         raise ProfileError(f"{run_dir}: the fluid log has no stage/step clocks (solver "
                            f"older than the timing lines?)")
-    ty = json.loads(timing_path.read_text())
+    ty = files.read_json(timing_path, "timing file")
     W = ty["loop_wall_s"]
     eng = ty["engines"]
     dem = sum(e["exec_s"] for e in eng if e["class"] in DEM_CLASSES)

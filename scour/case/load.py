@@ -24,6 +24,8 @@ def parse_value(raw: str):
     """An override's value: JSON (numbers, true/false, lists, "strings"; NaN and Infinity
     parse too and are refused by the declaration's checks), else the bare string (such
     as DiFelice)."""
+    if raw.strip().lower().lstrip("+-") in ("nan", "inf", "infinity"):
+        return float(raw)                  # refused as not finite, with its number
     try:
         return json.loads(raw)
     except (ValueError, RecursionError):   # JSONDecodeError, a 5000-digit integer, ...

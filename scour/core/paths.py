@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (C) 2026 The scour project
-"""Where the project's parts live, from the checkout's root, and how a case name resolves."""
+"""Where the project's parts live, from the checkout's root, how a case name resolves, and
+whether a folder the user names is a run directory."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -25,3 +26,19 @@ def resolve_case(name: str) -> Path:
         return CASES / name
     raise CaseError(f"case {name!r} not found (neither a path nor cases/{name}); "
                     f"known: {sorted(q.name for q in CASES.iterdir() if q.is_dir())}")
+
+
+def existing_run(run_dir, command: str = "this command") -> Path:
+    """A run directory the user named: it must exist, be a directory and hold the run's
+    case.json (whether that file parses is the case loader's to say)."""
+    p = Path(run_dir)
+    if not p.exists():
+        raise CaseError(f"run directory {p} does not exist ({command} needs a run "
+                        f"directory, one that `scour run` wrote)")
+    if not p.is_dir():
+        raise CaseError(f"{p} is a file, not a run directory ({command} needs the folder "
+                        f"`scour run` wrote)")
+    if not (p / "case.json").is_file():
+        raise CaseError(f"{p} is not a run directory: no case.json ({command} needs the "
+                        f"folder `scour run` wrote)")
+    return p

@@ -20,12 +20,28 @@ from scour.foam import render_foam
 from .environment import foam_env, run_tool, yadeimport_link
 
 
+def check_out(run_dir, option: str = "--out") -> Path:
+    """Refuse, before anything is started, a run directory prepare() could not use: a
+    file, a folder under a file, or a non-empty folder that is not a run of ours."""
+    p = Path(run_dir)
+    try:
+        up = next(a for a in [p, *p.parents] if a.exists())
+        if not up.is_dir():
+            raise case_mod.CaseError(f"{option} {p}: {up} is a file, not a folder")
+        if p.is_dir() and any(p.iterdir()) and not (p / "case.json").exists():
+            raise case_mod.CaseError(f"{option} {p} exists and is not a run directory (no "
+                                     f"case.json); choose another {option}")
+    except (OSError, ValueError) as e:
+        if isinstance(e, case_mod.CaseError):
+            raise
+        raise case_mod.CaseError(f"{option} {p}: cannot be used: {e}") from None
+    return p
+
+
 def prepare(case: case_mod.Case, run_dir: Path) -> Path:
     """Write the run directory and mesh the fluid case."""
-    run_dir = Path(run_dir)
+    run_dir = check_out(run_dir)
     if run_dir.exists() and any(run_dir.iterdir()):
-        if not (run_dir / "case.json").exists():
-            raise RunError(f"{run_dir} exists and is not a run directory; choose another --out")
         # A previous run of ours: start clean, so no stale time or processor
         # directories mix with the new run's.
         for name in ("fluid", "yade"):

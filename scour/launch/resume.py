@@ -9,7 +9,7 @@ from pathlib import Path
 
 from scour import case as case_mod
 from scour.core import checkpoint_files
-from scour.core.errors import RunError
+from scour.core.paths import existing_run
 
 from .run import launch
 
@@ -44,7 +44,7 @@ def fluid_times_written(fluid: Path) -> dict:
 
 
 def resume_point(run_dir: Path) -> tuple:
-    """(time name, t) of the newest checkpoint both sides hold, or a RunError."""
+    """(time name, t) of the newest checkpoint both sides hold, or a CaseError."""
     ck = {}
     for f in (run_dir / "yade" / "checkpoints").glob("*.json"):
         if checkpoint_files.scene_file(f.parent, f.name[:-5]):
@@ -52,18 +52,20 @@ def resume_point(run_dir: Path) -> tuple:
     ft = fluid_times_written(run_dir / "fluid")
     common = sorted(set(ck) & set(ft))
     if not common:
-        raise RunError(f"{run_dir}: no checkpoint held by both sides (YADE: "
-                       f"{sorted(ck)}, fluid: {sorted(ft)}); start the run again")
+        # nothing to continue from: refused before anything is launched (exit 2)
+        raise case_mod.CaseError(f"{run_dir}: no checkpoint held by both sides (YADE: "
+                                 f"{sorted(ck)}, fluid: {sorted(ft)}); start the run again")
     t = common[-1]
     return ck[t], ft[t], t
 
 
 def resume(run_dir: Path, echo=True) -> dict:
     """Continue a killed sand-bed run from its newest consistent checkpoint."""
-    run_dir = Path(run_dir).resolve()
-    if not (run_dir / "case.json").exists():
-        raise RunError(f"{run_dir} is not a run directory (no case.json)")
+    run_dir = existing_run(run_dir, "scour run --resume").resolve()
     case = case_mod.load(run_dir / "case.json")
+    if case.scene.kind != "sand_bed":
+        raise case_mod.CaseError(f"{run_dir} is a {case.scene.kind!r} run: only a sand-bed run "
+                                 f"(scene.kind = 'sand_bed') writes checkpoints to resume from")
     yname, fname, t = resume_point(run_dir)
     fluid = run_dir / "fluid"
     # drop what lies beyond the checkpoint, on both sides

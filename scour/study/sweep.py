@@ -224,8 +224,14 @@ def run_sweep(study: Study, out, *, concurrency: int | None = None, only: int | 
 def command(args) -> int:
     """`scour sweep STUDY ...` (scour/cli.py): 0 all finished, 1 a run failed or is
     unfinished, 2 bad input (CaseError)."""
+    for opt, v in (("--concurrency", args.concurrency), ("--only-run", args.only_run)):
+        if v is not None and v < (1 if opt == "--concurrency" else 0):
+            raise Err(f"{opt} {v}: must be {'>= 1' if opt == '--concurrency' else '>= 0'}")
     study = load_study(args.study, yes=args.yes, base=args.base)
     out = Path(args.out) if args.out else ROOT / "runs" / "studies" / study.name
+    up = next(a for a in [out, *out.parents] if a.exists())
+    if not up.is_dir():
+        raise Err(f"--out {out}: {up} is a file, not a folder")
     if args.list:
         print(describe(study))
         return 0

@@ -20,6 +20,7 @@ from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.paths import ROOT
 from scour.launch import run as run_mod
+from scour.launch.prepare import check_out
 
 CASE_DIR = ROOT / "cases" / "rigid-pile"
 LEVELS = ("xcoarse", "coarse", "medium", "fine")
@@ -68,11 +69,15 @@ def write_convergence(rows: list, out: Path) -> dict:
 
 def main(levels, out: Path, extra=()) -> list:
     out = Path(out)
+    for level in levels:    # every level, case and folder checked before the first run
+        if level not in LEVELS:
+            raise case_mod.CaseError(f"--levels: {level!r} is not one of {LEVELS}")
+        base = case_mod.load(CASE_DIR, list(extra))
+        case_mod.load(CASE_DIR, level_overrides(level, base) + list(extra))
+        check_out(out / level / "run", "--out")
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     for level in levels:
-        if level not in LEVELS:
-            raise case_mod.CaseError(f"--levels: {level!r} is not one of {LEVELS}")
         print(f"[validate] rigid pile, mesh {level} ...", flush=True)
         m = run_level(level, out / level, extra)
         rows.append(m)
@@ -88,7 +93,7 @@ def command(args) -> int:
     """`scour validate rigid-pile [--levels ...] [--fluid-ranks K]`."""
     out = Path(args.out or "runs/validate-rigid-pile")
     extra = list(args.set or [])
-    if args.fluid_ranks:
+    if args.fluid_ranks is not None:
         extra.append(f"run.fluid_ranks={args.fluid_ranks}")
     main(args.levels.split(",") if args.levels else DEFAULT_LEVELS, out, extra)
     print(f"[validate] grid convergence: {out}/convergence.md")

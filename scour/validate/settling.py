@@ -22,6 +22,7 @@ from scour.core import tables
 from scour.core.atomic import write_json, write_text
 from scour.core.paths import ROOT
 from scour.launch import run as run_mod
+from scour.launch.prepare import check_out
 
 CASE_DIR = ROOT / "cases" / "tencate2002"
 CASES = ("E1", "E2", "E3", "E4")
@@ -67,7 +68,12 @@ def write_summary(rows: list, out: Path) -> None:
 
 def main(which: str, out: Path, extra=()) -> list:
     names = CASES if which == "all" else (which,)
+    if not set(names) <= set(CASES):
+        raise case_mod.CaseError(f"--case {which!r}: one of {', '.join(CASES)}, all")
     out = Path(out)
+    for name in names:      # every case and folder checked before the first run starts
+        case_mod.load(CASE_DIR, overrides(name) + list(extra))
+        check_out(out / name / "run", "--out")
     rows = []
     for name in names:
         print(f"[validate] settling {name} ...", flush=True)
