@@ -5,7 +5,9 @@ set -euo pipefail
 PY=/usr/bin/python3
 need=()
 # cffconvert: validates CITATION.cff against the CFF schema (tests/unit/test_citation.py).
-for mod in PyFoam:PyFoam pyvista:pyvista pytest:pytest matplotlib:matplotlib cffconvert:cffconvert; do
+# hypothesis: generates the bad inputs of tests/unit/test_bad_input_fuzz.py.
+for mod in PyFoam:PyFoam pyvista:pyvista pytest:pytest matplotlib:matplotlib cffconvert:cffconvert \
+           hypothesis:hypothesis; do
     imp=${mod%%:*}; pkg=${mod##*:}
     "$PY" -c "import $imp" 2>/dev/null || need+=("$pkg")
 done

@@ -140,14 +140,14 @@ def run_sweep(study: Study, out, *, concurrency: int | None = None, only: int | 
               echo=print, progress_s: float = 30.0, poll_s: float = 0.5) -> dict:
     """Run the study's unfinished runs; returns {run_id: status}."""
     out = Path(out)
+    if only is not None and not 0 <= only < len(study.runs):
+        raise Err(f"--only-run {only}: the study has runs 0..{len(study.runs) - 1}")
     out.mkdir(parents=True, exist_ok=True)
     if only is None:
         write_json(out / "study.json", {"name": study.name, "file": str(study.path),
                                         "base": str(study.base_path), "mode": study.mode,
                                         "set": study.fixed, "vary": study.vary,
                                         "runs": [r.record(study) for r in study.runs]})
-    elif not 0 <= only < len(study.runs):
-        raise Err(f"--only-run {only}: the study has runs 0..{len(study.runs) - 1}")
     todo = study.runs if only is None else [study.runs[only]]
     conc = fit_concurrency(study, concurrency, echo) if only is None else 1
     status, pending = {}, []
