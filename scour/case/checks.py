@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from scour.core.errors import CaseError
 
-from . import guards
+from .guards import enforce
 from .params import allowed_range
 
 
@@ -44,9 +44,9 @@ def check(case) -> None:
         raise CaseError(f"scene.sleep_wake_force = {case.scene.sleep_wake_force:g} wakes "
                         f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "
                         f"set scene.sleep_move_d50 in (0, 0.1] or sleep_wake_force = 0")
-    guards.enforce(case, ("dem_step", "relaxation_time"))
+    enforce(case, ("dem_step", "relaxation_time"))
     _check_channel(case)
-    guards.enforce(case, ("cfl", "cell_grain"))
+    enforce(case, ("cfl", "cell_grain"))
     if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
         raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
     if c.undisturbed_correction != "none" and c.velocity_sampling != "kernel":
@@ -152,7 +152,7 @@ def _check_channel(case) -> None:
 
 def _check_fluid_only(case) -> None:
     _check_channel(case)
-    guards.enforce(case, ("cfl",))
+    enforce(case, ("cfl",))
     _check_write_interval(case)
 
 

@@ -5,11 +5,13 @@ stability warnings, the grain and fluid numbers, the sediment regime, the drag
 exchange's gain. Lines of text, printed by the CLI."""
 from __future__ import annotations
 
-from . import guards, lag_stability, sediment
+from .guards import warnings as stability_findings
+from .lag_stability import analyse as analyse_lag
+from .sediment import describe as describe_sediment, numbers as sediment_numbers
 
 
 def stability_warnings(c, prefix: str) -> list:
-    return [f"{prefix}{w}" for w in guards.warnings(c)]
+    return [f"{prefix}{w}" for w in stability_findings(c)]
 
 
 def check_lines(c) -> list:
@@ -23,14 +25,14 @@ def check_lines(c) -> list:
                    f"(u {u:.3g} m/s, cell {dx:.3g} m){extra})")
         return out
     if c.scene.kind == "sand_bed":
-        out.append(f"case {c.name}: sediment: {sediment.describe(c)}")
+        out.append(f"case {c.name}: sediment: {describe_sediment(c)}")
     out.append(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
                f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
                f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p "
                f"{c.particle_relaxation_time_s:.4g} s; "
                f"grain settling u_T {c.terminal_velocity_m_s:.4g} m/s, Re {c.settling_Re:.4g}, "
                f"St {c.stokes_number:.3g})")
-    r = lag_stability.analyse(c)
+    r = analyse_lag(c)
     out.append(f"case {c.name}: drag exchange: fluid fraction {r.eps:.3g} ({r.where}), slip "
                f"gain {r.factor:.3g} per exchange, dt_fluid limit {r.dt_limit_s:.4g} s")
     return out
@@ -44,8 +46,8 @@ def launch_lines(c, out_dir) -> list:
                    f"{c.run.fluid_ranks} rank(s), turbulence {c.fluid.turbulence} -> {out_dir}")
         return out
     if c.scene.kind == "sand_bed":
-        n = sediment.numbers(c)
-        out.append(f"[scour] {c.name}: {sediment.describe(c)}")
+        n = sediment_numbers(c)
+        out.append(f"[scour] {c.name}: {describe_sediment(c)}")
         if not n["clear_water"]:
             out.append(f"[scour] WARNING: far-field Shields {n['shields']:.4f} is above the "
                        f"critical {n['shields_critical']:.4f}: live-bed conditions, the whole "

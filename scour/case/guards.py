@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 from scour.core.errors import CaseError
 
-from . import lag_stability
 from .cell_volumes import kernel_volume_m3, smallest_cell_volume_m3
+from .lag_stability import analyse as analyse_lag
 from .params import allowed_range
 
 
@@ -58,7 +58,7 @@ RINGING_WARN = -0.5
 
 def _relaxation_time(case) -> list:
     c = case.coupling
-    r = lag_stability.analyse(case)
+    r = analyse_lag(case)
     basis = (f"for this scene (fluid fraction {r.eps:.3g}: {r.where}; coupling.drag = "
              f"'{c.drag}', coupling.drag_treatment = '{c.drag_treatment}'; relaxation time of "
              f"the smallest grain tau_p = {r.tau_grain_s:.4g} s, of its fluid share "

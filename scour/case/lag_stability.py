@@ -31,8 +31,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from . import drag_laws
 from .cell_volumes import kernel_volume_m3, smallest_cell_volume_m3
+from .drag_laws import balancing_slip_m_s, stiffness_N_s_m
 
 BED_EPS = 0.40   # random packing of a deposited sand bed (solid fraction about 0.6)
 
@@ -92,8 +92,8 @@ def analyse(case) -> LagStability:
     grav = math.sqrt(sum(x * x for x in case.run.gravity_m_s2))
     eps, where = scene_fluid_fraction(case)
     weight = abs(g.rho_kg_m3 - f.rho_kg_m3) * Vp * grav
-    w = drag_laws.balancing_slip_m_s(c.drag, d, eps, nu, f.rho_kg_m3, weight)
-    k = drag_laws.stiffness_N_s_m(c.drag, d, w, eps, nu, f.rho_kg_m3)
+    w = balancing_slip_m_s(c.drag, d, eps, nu, f.rho_kg_m3, weight)
+    k = stiffness_N_s_m(c.drag, d, w, eps, nu, f.rho_kg_m3)
     m_p = (g.rho_kg_m3 + c.added_mass_coefficient * f.rho_kg_m3) * Vp
     m_f = f.rho_kg_m3 * Vp * eps / (1.0 - eps)
     tau_p, tau_f = m_p / k, m_f / k

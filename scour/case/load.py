@@ -15,7 +15,7 @@ from scour.core import files
 from scour.core.atomic import write_json
 from scour.core.errors import CaseError
 
-from . import checks
+from .checks import check as check_case
 from .model import Case
 from .sections import SECTIONS
 
@@ -60,7 +60,7 @@ def from_dict(data: dict, name: str = "case", cross_checks: bool = True) -> Case
     parts = {sec: cls.from_dict(sec, data.get(sec, {})) for sec, cls in SECTIONS.items()}
     case = Case(name=name, **parts)
     if cross_checks:
-        checks.check(case)
+        check_case(case)
     return case
 
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from scour.core.errors import CaseError
 
-from . import guards
+from .guards import velocity_limit_m_s
 from .pile_mesh import PileMesh, PileMeshError, cell_count, first_cell_heights
 from .sections import SECTIONS, Coupling, Domain, Flow, Fluid, Grains, Pile, Run, Scene
 
@@ -137,7 +137,7 @@ class Case:
     @property
     def blowup_velocity_m_s(self) -> float:
         """Run-time blow-up bound on grain and fluid speeds (scour/case/guards.py)."""
-        return guards.velocity_limit_m_s(self)
+        return velocity_limit_m_s(self)
 
     @property
     def fluid_only(self) -> bool:

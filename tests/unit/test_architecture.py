@@ -65,9 +65,13 @@ def imports_of(path: Path, name: str, known: dict) -> list:
                 anchor = here.split(".")
                 anchor = anchor[:len(anchor) - (node.level - 1)]
                 base = ".".join(anchor + ([base] if base else []))
-            # `from pkg import sub` imports the module pkg.sub when there is one
+            # `from pkg import sub` imports the module pkg.sub when there is one, and
+            # runs pkg/__init__.py too: a package's own module that imports it that way
+            # closes a cycle through the package's re-exports
             targets = [f"{base}.{a.name}" if f"{base}.{a.name}" in known else base
                        for a in node.names]
+            if any(t != base for t in targets) and base in known:
+                targets.append(base)
         else:
             continue
         for t in targets:
@@ -145,6 +149,15 @@ def test_the_checks_find_an_upward_import_and_a_cycle():
     """The two checks can fail: a planted cycle and a planted upward import."""
     assert find_cycle({"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c", "a"]
     assert find_cycle({"a": ["b"], "b": [], "c": ["a"]}) is None
+    # `from . import sibling` inside a package whose __init__ imports its modules
+    pkg = ROOT / "build" / "planted_pkg_import.py"
+    pkg.parent.mkdir(exist_ok=True)
+    pkg.write_text("from . import guards\n")
+    try:
+        found = {d for d, _ in imports_of(pkg, "scour.case.planted", MODULES)}
+    finally:
+        pkg.unlink()
+    assert "scour.case" in found, found
     assert layer_of("scour.case.guards") < layer_of("scour.launch.run")
     # relative and function-level imports are seen: a function of a case module that
     # imported the launcher would be reported
@@ -155,7 +168,7 @@ def test_the_checks_find_an_upward_import_and_a_cycle():
         found = {d for d, _ in imports_of(planted, "scour.case.planted", MODULES)}
     finally:
         planted.unlink()
-    assert found == {"scour.case.guards", "scour.launch.run"}, found
+    assert found == {"scour.case", "scour.case.guards", "scour.launch", "scour.launch.run"}, found
 
 
 def yade_side_modules() -> list:
@@ -176,7 +189,7 @@ def yade_side_modules() -> list:
 def test_yade_side_imports_only_what_it_may():
     bad = [m for m in yade_side_modules()
            if not any(m == k or m.startswith(k + ".") for k in YADE_MAY_IMPORT)
-           and m not in ("scour",)]
+           and m not in ("scour", "postproc")]           # the packages' own __init__
     assert not bad, f"YADE's side reaches {bad}; allowed: {YADE_MAY_IMPORT}"
 
 
