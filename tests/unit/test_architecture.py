@@ -145,29 +145,17 @@ def test_the_import_graph_has_no_cycle():
     assert cycle is None, " -> ".join(cycle)
 
 
-def test_the_checks_find_an_upward_import_and_a_cycle():
+def test_the_checks_find_an_upward_import_and_a_cycle(tmp_path):
     """The two checks can fail: a planted cycle and a planted upward import."""
     assert find_cycle({"a": ["b"], "b": ["c"], "c": ["a"]}) == ["a", "b", "c", "a"]
     assert find_cycle({"a": ["b"], "b": [], "c": ["a"]}) is None
-    # `from . import sibling` inside a package whose __init__ imports its modules
-    pkg = ROOT / "build" / "planted_pkg_import.py"
-    pkg.parent.mkdir(exist_ok=True)
-    pkg.write_text("from . import guards\n")
-    try:
-        found = {d for d, _ in imports_of(pkg, "scour.case.planted", MODULES)}
-    finally:
-        pkg.unlink()
-    assert "scour.case" in found, found
     assert layer_of("scour.case.guards") < layer_of("scour.launch.run")
-    # relative and function-level imports are seen: a function of a case module that
-    # imported the launcher would be reported
-    planted = ROOT / "build" / "planted_upward_import.py"
-    planted.parent.mkdir(exist_ok=True)
+    # relative and function-level imports are seen (a function of a case module that
+    # imported the launcher would be reported), and `from . import sibling` counts as
+    # importing the package, whose __init__ imports its modules
+    planted = tmp_path / "planted.py"
     planted.write_text("from . import guards\n\ndef f():\n    from scour.launch import run\n")
-    try:
-        found = {d for d, _ in imports_of(planted, "scour.case.planted", MODULES)}
-    finally:
-        planted.unlink()
+    found = {d for d, _ in imports_of(planted, "scour.case.planted", MODULES)}
     assert found == {"scour.case", "scour.case.guards", "scour.launch", "scour.launch.run"}, found
 
 
