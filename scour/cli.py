@@ -67,6 +67,10 @@ def cmd_export_bed(args) -> int:
           f"{', '.join(str(t) for t in res['times'])}; max scour "
           f"{m['max_scour_depth_m']:.4g} m at {m['max_scour_location_m']}, far-field change "
           f"{m['far_field_bed_change_m']:.3g} m")
+    if args.paper_figures:
+        from postproc import paper_figures
+        for f in paper_figures.write_all(Path(args.run_dir)):
+            print(f"[export-bed] {f}")
     return 0
 
 
@@ -77,6 +81,8 @@ def cmd_bench(args) -> int:
         from scour.bench import stability as bench
     elif args.what == "scour":
         from scour.bench import scour_case as bench
+    elif args.what == "paper":
+        from scour.bench import paper as bench
     elif args.pareto:
         from scour.bench import pareto as bench
     else:
@@ -120,6 +126,9 @@ def main(argv=None) -> int:
     e.add_argument("--format", default="csv,vtk,png", help="comma-separated: csv, vtk, png")
     e.add_argument("--times", default="last", choices=["last", "all"],
                    help="snapshots to export (the scour history always covers all)")
+    e.add_argument("--paper-figures", action="store_true",
+                   help="also the reference paper's Figs. 7-9 (bed along the centreline over "
+                        "time, U_x at z = 3 and 20 mm, bed change behind the pile) as CSV/PNG")
     e.set_defaults(fn=cmd_export_bed)
     v = sub.add_parser("validate", help="run a validation against experiment")
     v.add_argument("what", choices=["settling", "rigid-pile"],
@@ -135,12 +144,14 @@ def main(argv=None) -> int:
                    help="override a model setting for every case (repeatable)")
     v.set_defaults(fn=cmd_validate)
     b = sub.add_parser("bench", help="run time against error: ours and DPMFoam on one case")
-    b.add_argument("what", choices=["settling", "profile", "exchange", "stability", "scour"],
+    b.add_argument("what", choices=["settling", "profile", "exchange", "stability", "scour",
+                                    "paper"],
                    help="settling: ten Cate et al. (2002) sphere settling; profile: wall-time "
                         "shares of a run (RUN_OR_CASE); exchange: exchange cost vs grain count; "
                         "stability: stability map of time steps, stiffness, grain/cell size; "
                         "scour: run time against error on a scour case (RUN_OR_CASE, default "
-                        "scour-demo) against a fine reference run")
+                        "scour-demo) against a fine reference run; paper: the cost of the "
+                        "reference paper's 390k-grain case (cost.json)")
     b.add_argument("target", nargs="?", metavar="RUN_OR_CASE",
                    help="profile: a finished run directory, or a case to run first")
     b.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
@@ -162,9 +173,12 @@ def main(argv=None) -> int:
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s "
                                                   "(scour: every run's end, default 2.5)")
     b.add_argument("--only", help="scour: settings to run again, comma-separated")
+    b.add_argument("--stretch", type=float,
+                   help="paper: simulated seconds measured after the spin-up (default 0.01)")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")
     b.add_argument("--reuse", action="store_true",
-                   help="exchange/stability: re-analyse finished runs in --out instead of running again")
+                   help="exchange/stability/paper: re-analyse finished runs in --out instead "
+                        "of running again")
     b.set_defaults(fn=cmd_bench)
     w = sub.add_parser("sweep", help="a parameter study: one run per row of a study table")
     w.add_argument("study", help="study file (TOML or CSV), or a name under cases/studies/")

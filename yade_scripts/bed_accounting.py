@@ -32,14 +32,16 @@ class BedAccount:
     def in_bed(self) -> int:
         return sum(1 for b in O.bodies if b is not None and isinstance(b.shape, Sphere))
 
-    def sweep(self, log):
+    def sweep(self, log, ids=None):
         """On exchange iterations, before FoamCoupling: erase grains past the outlet,
-        count grains that escaped elsewhere (un-coupled, kept in the scene)."""
+        count grains that escaped elsewhere (un-coupled, kept in the scene).
+        ids: the grains that may have moved (a freezer's moving set), else every
+        coupled grain."""
         lo, hi = self.dom["min_m"], self.dom["max_m"]
         gone = []
-        for b in list(self.fcp.getIdList()):
+        for b in (list(self.fcp.getIdList()) if ids is None else ids):
             body = O.bodies[b]
-            if not body.dynamic:      # frozen or asleep: has not moved
+            if body is None or not body.dynamic:      # frozen or asleep: has not moved
                 continue
             p, r = body.state.pos, body.shape.radius
             if p[0] > self.L + r:

@@ -61,6 +61,7 @@ import math
 from yadeimport import O, InsertionSortCollider
 
 import sand_bed
+import yade_timing
 
 COLUMN_D50 = 2.0     # column width of the local surface, in d50
 # A wake check costs a pass over the grains in Python (about 0.05 s at 2.4e4);
@@ -71,6 +72,11 @@ WAKE_EVERY_EXCHANGES = 10
 # grains just woken (their contacts with sleepers start without tangential history)
 # woke their neighbours in turn: 1,400 woke and 1,600 fell asleep at every check.
 WAKE_FACTOR = 5.0
+# Waking by the flow looks at the sleepers whose top is within this of their column's
+# highest sleeper top: a grain buried deeper is shielded by the ones above it, which
+# must move (and wake it by motion) first. At paper scale (3.9e5 grains, 5.9 d50 deep)
+# this keeps the per-check force scan to the bed's top layers.
+EXPOSED_D50 = 1.5
 
 
 class Freezer:
@@ -104,24 +110,120 @@ class Freezer:
                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
         named = set(asleep_ids or ())
         static = [b for b in grains if b.groupMask & sand_bed.STATIC_MASK]
-        self.asleep = {b.id for b in static if b.id in named}
-        self.frozen = [b.id for b in static if b.id not in self.asleep]
+        self.asleep = set()
+        # sleepers by 3-D cell (waking by motion looks up the cells next to motion)
+        # and by column (the column's sleeper top for the depth rule, and which
+        # sleepers are exposed to the flow): kept as grains fall asleep and wake, so
+        # a check costs what the moving grains cost, not what the bed costs
+        self._sleep_cells, self._sleep_columns = {}, {}
+        self._sleep_top, self._dirty_columns = {}, set()
+        self.exposed = set()
+        self.frozen = [b.id for b in static if b.id not in named]
         for b in static:      # one static mask for all: see _put_to_sleep
             b.groupMask = 1 | sand_bed.STATIC_MASK
+        for b in grains:      # the rest move: the integrator looks at these only
+            if not b.groupMask & sand_bed.STATIC_MASK:
+                b.groupMask = 1 | sand_bed.MOVING_MASK
+        newton = next((e for e in O.engines if e.label == "newton"), None)
+        if newton is not None:
+            newton.mask = sand_bed.MOVING_MASK
         self.fixtures = [b.id for b in O.bodies        # walls and pile facets
                          if b is not None and b.shape.__class__.__name__ != "Sphere"]
         # the moving grains (neither frozen nor asleep): the checks walk these
         # rather than every body (a Python pass over 2e4 bodies is 0.05-0.1 s)
-        self.moving = {b.id for b in grains} - set(self.frozen) - self.asleep
+        self.moving = {b.id for b in grains} - set(self.frozen) - {b.id for b in static
+                                                                   if b.id in named}
+        for b in static:
+            if b.id in named:
+                self._index_sleeper(b)
+        self._moving_columns = set()   # columns that held moving grains at the last wake
+        self._first_wake = True
         self._frozen_columns = None   # column -> [(top z, id)], highest first
         self.last_pos = {}        # moving grain id -> position at the last check
         self.quiet = set()        # moving grains quiet at the last check
-        # columns that hold grains at all (not the pile's inside): only these
-        # can tell that the surface came down
-        self.bed_columns = {self._column(b.state.pos[0], b.state.pos[1]) for b in grains}
+        # columns that hold surface grains (moving or asleep; not the pile's inside):
+        # only these can tell that the surface came down. Not the frozen ones: a
+        # column cut by the side wall or the pile may hold a deep grain only, and
+        # read as eroded to the floor it woke every frozen grain of its neighbours
+        # (measured on the paper's bed: 34,356 at the release)
+        frozen = set(self.frozen)
+        self.bed_columns = {self._column(b.state.pos[0], b.state.pos[1]) for b in grains
+                            if b.id not in frozen}
 
     def _column(self, x, y):
         return int(math.floor((x - self.x0) / self.h)), int(math.floor(y / self.h))
+
+    # ------------------------------------------------------------ sleeper index
+    def _index_sleeper(self, b):
+        """b is asleep: into the set and the cell and column indexes."""
+        p = b.state.pos
+        self.asleep.add(b.id)
+        self._sleep_cells.setdefault(self._cell(p), set()).add(b.id)
+        k = self._column(p[0], p[1])
+        self._sleep_columns.setdefault(k, set()).add(b.id)
+        self._dirty_columns.add(k)
+
+    def _unindex_sleeper(self, i):
+        """Sleeper i woke (or was erased): out of the set and the indexes."""
+        self.asleep.discard(i)
+        self.exposed.discard(i)
+        b = O.bodies[i]
+        if b is None:
+            return
+        p = b.state.pos
+        self._sleep_cells.get(self._cell(p), set()).discard(i)
+        k = self._column(p[0], p[1])
+        self._sleep_columns.get(k, set()).discard(i)
+        self._dirty_columns.add(k)
+
+    def _refresh_columns(self):
+        """The sleeper top and the exposed sleepers of every column whose sleepers
+        changed since the last call (sleepers do not move: the others stand)."""
+        margin = EXPOSED_D50 * self.d50
+        for k in self._dirty_columns:
+            ids = [i for i in self._sleep_columns.get(k, ()) if i in self.asleep
+                   and O.bodies[i] is not None]
+            if not ids:
+                self._sleep_top.pop(k, None)
+                self._sleep_columns.pop(k, None)
+                continue
+            tops = [(O.bodies[i].state.pos[2] + O.bodies[i].shape.radius, i) for i in ids]
+            top = max(t for t, _ in tops)
+            self._sleep_top[k] = top
+            for t, i in tops:
+                if t > top - margin:
+                    self.exposed.add(i)
+                else:
+                    self.exposed.discard(i)
+        changed = self._dirty_columns
+        self._dirty_columns = set()
+        return changed
+
+    def fall_asleep_at_release(self):
+        """scene.sleep_at_release: at the end of the spin-up the settled bed is at
+        rest, so every moving grain outside scene.sleep_exclusion_radius_m starts
+        asleep and wakes by the usual rules (motion next to it, the flow's force on
+        it changing). Without this the whole bed is integrated for the two checks a
+        grain needs to fall asleep: at paper scale (3.9e5 grains) that costs more
+        than the scour itself.
+        The depth rule runs first: its first pass wakes the frozen grains within
+        frozen_depth_m of the rough surface's low points (a quarter of the frozen
+        grains on the paper's bed), and those outside the radius sleep too."""
+        self.wake()
+        bodies = self._moving_bodies()
+        ids = [b.id for b in bodies if self._may_sleep(b.state.pos)]
+        for i in ids:
+            self._put_to_sleep(i)
+        # the grains left moving start from here: with no position at hand each one
+        # would count as having moved (inf) and wake the sleepers next to it
+        self.last_pos.update({b.id: b.state.pos for b in bodies if b.id in self.moving})
+        self._drop_static_pairs(ids)
+        self.slept += len(ids)
+        self._fresh_collider()
+        self.log(f"sleeping: {len(ids)} grains asleep at the release ({len(self.moving)} "
+                 f"moving within {self.awake_r:g} m of the pile axis, "
+                 f"{len(self.frozen)} frozen)")
+        return len(ids)
 
     def before_fluid(self):
         """On check iterations, just ahead of FoamCoupling: each sleeper's force so
@@ -129,7 +231,8 @@ class Freezer:
         if self.paused or self.wake_force <= 0:
             return
         f = O.forces.f
-        self.contact_force = {i: f(i) for i in self.asleep}
+        self._refresh_columns()
+        self.contact_force = {i: f(i) for i in self.exposed if i in self.asleep}
 
     def _woken_by_flow(self):
         """Sleepers whose hydrodynamic force changed by more than sleep_wake_force
@@ -174,9 +277,12 @@ class Freezer:
 
     @staticmethod
     def _make_dynamic(b):
-        """A frozen or sleeping grain moves again: no static bit in its mask."""
+        """A frozen or sleeping grain moves again: the moving bit, not the static one.
+        Its mask still shares bit 1 with the static bodies (the collider pairs
+        bodies whose masks share a bit) and differs from theirs (pairs of equal
+        masks with the static bit are skipped)."""
         b.dynamic = True
-        b.groupMask = 1
+        b.groupMask = 1 | sand_bed.MOVING_MASK
 
     def _moving_bodies(self):
         """The moving grains' bodies; grains erased since (left the domain) drop out."""
@@ -207,7 +313,7 @@ class Freezer:
         around = lambda cells: {(cx + a, cy + c, cz + e) for cx, cy, cz in cells
                                 for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
         near, busy_near = around(active), around(busy)
-        woke = [i for i in self.asleep if self._cell(O.bodies[i].state.pos) in near]
+        woke = [i for c in near for i in self._sleep_cells.get(c, ()) if i in self.asleep]
         by_motion = set(woke)
         by_flow = [i for i in self._woken_by_flow() if i not in by_motion] \
             if self.wake_force > 0 else []
@@ -215,7 +321,7 @@ class Freezer:
         for i in woke:
             b = O.bodies[i]
             self._make_dynamic(b)
-            self.asleep.discard(i)
+            self._unindex_sleeper(i)
             self.moving.add(i)
             self.fluid_force0.pop(i, None)
             self.last_pos[i] = b.state.pos
@@ -250,7 +356,7 @@ class Freezer:
         # neighbours and the walls (measured at 4 s of the demo: 6,107 frozen-asleep
         # and 842 wall-asleep contacts, 38 % of all, computed for nothing)
         b.groupMask = 1 | sand_bed.STATIC_MASK
-        self.asleep.add(i)
+        self._index_sleeper(b)
         self.moving.discard(i)
         self.last_pos.pop(i, None)
 
@@ -261,13 +367,18 @@ class Freezer:
             if refresh:
                 self._fresh_collider()
             return 0
+        # moving grains and sleepers make the surface: the moving ones walked now,
+        # the sleepers' column tops kept (_refresh_columns)
         top = {}
-        # moving grains and sleepers make the surface
-        surface = self._moving_bodies() + [O.bodies[i] for i in self.asleep]
-        for b in surface:
+        for b in self._moving_bodies():
             p, r = b.state.pos, b.shape.radius
             k = self._column(p[0], p[1])
             z = p[2] + r
+            if z > top.get(k, -math.inf):
+                top[k] = z
+        changed = self._refresh_columns() | self._moving_columns | set(top)
+        self._moving_columns = set(top)
+        for k, z in self._sleep_top.items():
             if z > top.get(k, -math.inf):
                 top[k] = z
         if self._frozen_columns is None:
@@ -281,8 +392,20 @@ class Freezer:
             for col in self._frozen_columns.values():
                 col.sort(reverse=True)
         woke = []
-        for (cx, cy), col in self._frozen_columns.items():
-            # the lowest surface around: a column with no moving grain is -inf
+        if self._first_wake:
+            look = list(self._frozen_columns)
+            self._first_wake = False
+        else:
+            # a frozen column's lowest surface around can only have changed if a
+            # column next to it did
+            look = {(cx + a, cy + c) for cx, cy in changed
+                    for a in (-1, 0, 1) for c in (-1, 0, 1)} & self._frozen_columns.keys()
+        for cx, cy in look:
+            col = self._frozen_columns[(cx, cy)]
+            if not col:
+                continue
+            # the lowest surface around: a column with no moving or sleeping
+            # grain left is -inf
             low = min(top.get(k, -math.inf) for k in
                       ((cx + a, cy + c) for a in (-1, 0, 1) for c in (-1, 0, 1))
                       if k in self.bed_columns)
@@ -294,6 +417,10 @@ class Freezer:
         for i in woke:
             self._make_dynamic(O.bodies[i])
             self.moving.add(i)
+            # from where it woke: with no position at hand the next sleep check
+            # counts it as moved without bound and wakes every sleeper next to it
+            # (measured on a real-grain bed: all 3,645 sleepers at the next check)
+            self.last_pos[i] = O.bodies[i].state.pos
         if woke:
             gone = set(woke)
             keep = [i for i in self.frozen if i not in gone]
@@ -325,6 +452,7 @@ class Freezer:
         neighbours, which the old one rejected once (by mask) and, their bounds
         overlapping all along, would never look at again."""
         old = self.collider
+        yade_timing.retire(old)
         new = InsertionSortCollider(list(old.boundDispatcher.functors), label=old.label,
                                     verletDist=old.verletDist)
         sand_bed.exclude_frozen_pairs(new)

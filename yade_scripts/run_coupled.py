@@ -66,7 +66,9 @@ def guard():
         # time when run every exchange. A grain that left the box meanwhile only
         # gets no fluid force for a few exchanges (protocol spec 3.4).
         if (O.iter // N) % SWEEP_EVERY_EXCHANGES == 0:
-            state["bed"].sweep(log)
+            fr = state.get("freezer")
+            # only moving grains can have left: with a freezer its set of them
+            state["bed"].sweep(log, ids=None if fr is None else list(fr.moving))
         return
     for b in list(fcp.getIdList()):
         pos = O.bodies[b].state.pos
@@ -102,9 +104,14 @@ def progress():
     extra = ""
     if state.get("bed") is not None:
         c = state["bed"].counts()
-        # the bed surface costs 0.3 s at 2.4e4 grains: not on every progress line
-        if time.time() - state.get("scour_at", -1e9) > SCOUR_PROGRESS_EVERY_S:
-            state["scour_now"], state["scour_at"] = bed_scour_now(), time.time()
+        # the bed surface costs 0.3 s at 2.4e4 grains, seconds at 3.9e5: not on every
+        # progress line, and never more than 2 % of the wall time
+        every = max(SCOUR_PROGRESS_EVERY_S, 50.0 * state.get("scour_cost_s", 0.0))
+        if time.time() - state.get("scour_at", -1e9) > every:
+            t_s = time.time()
+            state["scour_now"] = bed_scour_now()
+            state["scour_at"] = time.time()
+            state["scour_cost_s"] = state["scour_at"] - t_s
         extra = (f", grains in bed {c['grains_in_bed']}, removed {c['grains_removed']}, "
                  f"lost {c['grains_lost']}, max scour {state['scour_now']:.4g} m")
     log(f"progress t = {t:.5g} / {end:.5g} s, wall {wall:.1f} s, ETA {eta:.1f} s, "
@@ -203,6 +210,15 @@ def release():
             body.state.vel = (0, 0, 0)
             body.state.angVel = (0, 0, 0)
     log(f"spin-up over at t = {O.time - state['t_coupling']:.4g} s: grains released")
+    import yade_timing
+    # the clocks so far: `scour bench paper` measures the released stretch alone
+    state["at_release"] = {"loop_wall_s": time.perf_counter() - state["t_loop"],
+                           "iter": O.iter, "exchange": (O.iter - state["iter0"]) // N,
+                           "time_s": O.time - state["t_coupling"],
+                           "grains": state["bed"].in_bed() if state.get("bed") else None,
+                           "engines": yade_timing.engines()}
+    if CASE["scene"].get("sleep_at_release") and state.get("freezer") is not None:
+        state["freezer"].fall_asleep_at_release()
 
 
 def start_freezing():
@@ -349,11 +365,11 @@ def main():
     n_exchanges = n_steps + 1
     # Engine timing (yade.timing) of the coupled loop, for `scour bench profile`
     O.timingEnabled = True
-    t_loop = time.perf_counter()
+    state["t_loop"] = time.perf_counter()
     O.run(state["iter0"] + n_steps * N + 1 - O.iter, True)
     import yade_timing
-    yade_timing.write(os.path.join(OUT, "timing.json"), time.perf_counter() - t_loop,
-                      time.time() - T0)
+    yade_timing.write(os.path.join(OUT, "timing.json"), time.perf_counter() - state["t_loop"],
+                      time.time() - T0, at_release=state.get("at_release"))
     progress()
     if state["traj"] is not None:
         state["traj"].close()

@@ -89,6 +89,10 @@ SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
+# group-mask bit of the grains a freezer lets move: the integrator's mask, so that
+# NewtonIntegrator skips static bodies outright (it integrates a non-dynamic body
+# kinematically otherwise: 0.1 s per step for 3.5e5 static grains, measured)
+MOVING_MASK = 4
 
 
 class BedError(RuntimeError):

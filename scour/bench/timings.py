@@ -96,7 +96,18 @@ def _fluid_log(run_dir: Path) -> Path:
     raise ProfileError(f"{run_dir}: no log.scourFoam* (not a finished run directory?)")
 
 
-def analyse(run_dir) -> dict:
+def _yade_totals(rows) -> dict:
+    """DEM, FoamCoupling and I/O seconds and the DEM steps of engine-timing rows
+    (by class, so an engine replaced during the run still counts)."""
+    return {"dem": sum(e["exec_s"] for e in rows if e["class"] in DEM_CLASSES),
+            "foam": sum(e["exec_s"] for e in rows if e["class"] == "FoamCoupling"),
+            "io": sum(e["exec_s"] for e in rows if e["label"] in IO_LABELS),
+            "steps": sum(e["count"] for e in rows if e["class"] == "InteractionLoop")}
+
+
+def analyse(run_dir, released_only=False) -> dict:
+    """The shares of a finished run; released_only: of the stretch after the spin-up
+    (the release), from the clocks YADE kept at the release."""
     run_dir = existing_run(run_dir, "scour bench profile")
     from scour import case as case_mod
     case = case_mod.load(run_dir / "case.json")
@@ -113,11 +124,22 @@ def analyse(run_dir) -> dict:
                            f"older than the timing lines?)")
     ty = files.read_json(timing_path, "timing file")
     W = ty["loop_wall_s"]
-    eng = ty["engines"]
-    dem = sum(e["exec_s"] for e in eng if e["class"] in DEM_CLASSES)
-    foam = sum(e["exec_s"] for e in eng if e["class"] == "FoamCoupling")
-    yade_io = sum(e["exec_s"] for e in eng if e["label"] in IO_LABELS)
-    dem_steps = max((e["count"] for e in eng if e["class"] == "InteractionLoop"), default=0)
+    tot = _yade_totals(ty["engines"])
+    if released_only:
+        rel = ty.get("at_release")
+        if not rel:
+            raise ProfileError(f"{timing_path} has no clocks at the release: the run had "
+                               f"no spin-up, or predates `scour bench paper`")
+        before = _yade_totals(rel["engines"])
+        tot = {k: tot[k] - before[k] for k in tot}
+        W -= rel["loop_wall_s"]
+        # exchange k happened at the release itself; the fluid step after it and
+        # the exchanges after it belong to the stretch
+        k = int(rel["exchange"])
+        ex, steps = ex[k + 1:], steps[k:]
+        if not ex or not steps:
+            raise ProfileError(f"{run_dir}: no exchange after the release")
+    dem, foam, yade_io, dem_steps = tot["dem"], tot["foam"], tot["io"], tot["steps"]
 
     def total(key):
         return sum(r.get(key, 0.0) for r in ex)
@@ -141,7 +163,7 @@ def analyse(run_dir) -> dict:
     n_cells = case.n_cells
     threads = max(1, int(ty.get("threads", 1)))
     out = {
-        "run_dir": str(run_dir), "case": case.name,
+        "run_dir": str(run_dir), "case": case.name, "released_only": released_only,
         "wall_s": W, "exchanges": len(ex), "dem_steps": dem_steps, "fluid_steps": len(steps),
         "grains_mean": grains, "cells": n_cells, "yade_threads": threads,
         "fluid_ranks": case.run.fluid_ranks,
@@ -156,6 +178,7 @@ def analyse(run_dir) -> dict:
         "exchange_s_per_exchange": exchange / len(ex),
         "exchange_us_per_grain": exchange / len(ex) / grains * 1e6 if grains else None,
         "fluid_stage_s_per_exchange": {k: total(k) / len(ex) for k in STAGES},
+        "fluid_stage_s": {k: total(k) for k in STAGES},
         "seconds": {"dem": dem, "foam_coupling_yade": foam, "wait_for_fluid": wait_fluid,
                     "exchange": exchange, "cfd_critical": cfd, "fluid_solve": solve,
                     "fluid_write": write, "fluid_write_critical": write_crit,

@@ -40,6 +40,10 @@ def check(case) -> None:
                         f"{case.scene.frozen_exclusion_radius_m:g} m keeps grains near the "
                         f"pile from freezing, but scene.frozen_depth_m = 0 freezes none: "
                         f"set scene.frozen_depth_m or frozen_exclusion_radius_m = 0")
+    if case.scene.sleep_at_release and case.scene.sleep_move_d50 <= 0:
+        raise CaseError("scene.sleep_at_release = true puts the bed to sleep at the release, "
+                        "but scene.sleep_move_d50 = 0 has no sleep rules to wake it by: set "
+                        "scene.sleep_move_d50 in (0, 0.1] or sleep_at_release = false")
     if case.scene.sleep_wake_force > 0 and case.scene.sleep_move_d50 <= 0:
         raise CaseError(f"scene.sleep_wake_force = {case.scene.sleep_wake_force:g} wakes "
                         f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "

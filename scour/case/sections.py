@@ -165,6 +165,12 @@ class Scene(Section):
                                          doc="sand_bed: no grain within this horizontal "
                                              "distance of the pile axis sleeps (the scour "
                                              "hole stays resolved)")
+    sleep_at_release: bool = si("", False,
+                                doc="sand_bed: at the end of the spin-up every grain outside "
+                                    "sleep_exclusion_radius_m starts asleep (the settled bed is "
+                                    "at rest) and wakes by the sleep rules; without it the whole "
+                                    "bed is integrated until it has fallen asleep "
+                                    "(needs sleep_move_d50 > 0)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
     bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "

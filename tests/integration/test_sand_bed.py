@@ -183,7 +183,7 @@ if os.environ.get("SAND_BED_SLEEP"):
     ids = list(fr.asleep)
     start = {b: O.bodies[b].state.pos for b in ids}
     b = O.bodies[mid]                     # the kick: wake one surface grain, throw it up
-    b.dynamic, b.groupMask = True, 1
+    fr._make_dynamic(b)
     fr.asleep.discard(mid)
     fr.moving.add(mid)
     fr.last_pos[mid] = b.state.pos

@@ -11,3 +11,21 @@ if (!coupling.lastExchangeWasWriteTime() && runTime.timeIndex() > 0)
 }
 Info<< "Coupling: largest momentum imbalance |sum F + int f| / sum|F| = "
     << coupling.maxBalanceError() << nl << endl;
+
+// Peak resident memory (the kernel's high-water mark, VmHWM in /proc/self/status):
+// `scour bench paper` reports it for each side; summed over the fluid ranks.
+{
+    label peakKiB = 0;
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+    {
+        if (line.compare(0, 6, "VmHWM:") == 0)
+        {
+            peakKiB = std::stol(line.substr(6));
+        }
+    }
+    Info<< "Peak resident memory: " << returnReduce(peakKiB, sumOp<label>())
+        << " kB over " << Pstream::nProcs() << " fluid rank(s), largest "
+        << returnReduce(peakKiB, maxOp<label>()) << " kB" << nl << endl;
+}

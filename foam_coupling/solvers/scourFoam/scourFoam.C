@@ -73,6 +73,8 @@ Description
 #include "turbulentTransportModel.H"
 #include "particleCoupling.H"
 #include "clockTime.H"
+#include <fstream>
+#include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -1,0 +1,149 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
+"""`scour bench paper --out DIR`: what the reference paper's own scour case costs here.
+
+Runs cases/scour-paper (390k real 270 um grains; --set overrides it) through its
+spin-up and then a measured stretch of --stretch simulated seconds (default 0.01 s),
+and writes DIR/cost.json. Only the stretch after the release is measured: the bed
+comes from the cache (deposited once), the spin-up holds every grain and is reported
+apart (`spinup_wall_s`). The shares follow YADE's clock over the stretch and add up
+to 1 (scour/bench/timings.py):
+
+    share_dem            YADE's DEM engines
+    share_exchange_yade  YADE's FoamCoupling time minus its waits for the fluid's
+                         locate, kernel map and solve: its packing and force
+                         re-adding, the wire, and the fluid's per-grain forces/send
+                         (share_fluid_forces of it)
+    share_fluid_locate   the fluid finding each grain's cell, YADE blocked
+    share_fluid_kernel   the fluid's kernel map and fluid fraction, YADE blocked
+    share_fluid_solve    the fluid's solve where the DEM did not hide it
+    share_io             snapshots, checkpoints, fluid writes not hidden
+    share_other          the rest: guard, sleep/wake checks, progress, Python loop
+
+effective_particle_steps_per_s_per_core = grains in the scene x DEM steps / wall /
+cores, with every grain counted, asleep or frozen ones too: what the skips buy.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from scour import case as case_mod
+
+from . import timings
+
+CASE = "scour-paper"
+DEFAULT_STRETCH_S = 0.01
+# the long-term goal (../shared/docs/dem-throughput.md): LIGGGHTS's raw rate here
+LIGGGHTS_PARTICLE_STEPS_PER_S_PER_CORE = 4.1e6
+
+
+def paper_case(overrides=(), stretch_s=DEFAULT_STRETCH_S) -> case_mod.Case:
+    from scour.core.paths import resolve_case
+    if not stretch_s > 0:
+        raise case_mod.CaseError(f"--stretch {stretch_s:g} s: the measured stretch must be "
+                                 f"> 0 s (at least 0.01 s is representative)")
+    c = case_mod.load(resolve_case(CASE), list(overrides))
+    end = c.scene.spinup_time_s + stretch_s
+    return case_mod.load(resolve_case(CASE), list(overrides) + [f"run.end_time_s={end!r}"])
+
+
+def _peak_fluid_kib(run_dir: Path):
+    for log in sorted(run_dir.glob("log.scourFoam*")):
+        for line in log.read_text(errors="replace").splitlines():
+            if line.startswith("Peak resident memory: "):
+                return int(line.split()[3])
+    return None
+
+
+def cost(run_dir: Path, stretch_s: float) -> dict:
+    """cost.json of a finished paper run: the released stretch's clocks."""
+    from scour.core import files
+    p = timings.analyse(run_dir, released_only=True)
+    ty = files.read_json(run_dir / "yade" / "timing.json", "timing file")
+    case = case_mod.load(run_dir / "case.json")
+    W = p["wall_s"]
+    s = p["seconds"]
+    st = p["fluid_stage_s"]
+    cores = min(os.cpu_count() or 1, p["yade_threads"] + case.run.fluid_ranks)
+    grains = ty["at_release"].get("grains") or case.n_grains
+    simulated = p["exchanges"] * case.coupling.dt_fluid_s
+    locate, kernel = st["locate"], st["map+eps"]
+    forces = st["forces"] + st["send"]
+    exchange_yade = max(0.0, s["exchange"] - locate - kernel)
+    fluid_kib = _peak_fluid_kib(run_dir)
+    eff = grains * p["dem_steps"] / W / cores
+    out = {
+        "case": case.name, "run_dir": str(run_dir), "grains": grains,
+        "cells": case.n_cells, "simulated_s": simulated, "wall_s": W,
+        "wall_h_per_simulated_s": W / simulated / 3600.0,
+        "spinup_wall_s": ty["at_release"]["loop_wall_s"],
+        "dem_steps": p["dem_steps"], "exchanges": p["exchanges"], "cores": cores,
+        "yade_threads": p["yade_threads"], "fluid_ranks": case.run.fluid_ranks,
+        "effective_particle_steps_per_s_per_core": eff,
+        "against_liggghts_raw": eff / LIGGGHTS_PARTICLE_STEPS_PER_S_PER_CORE,
+        "share_dem": p["share_dem"],
+        "share_exchange_yade": exchange_yade / W,
+        "share_fluid_forces": min(forces, exchange_yade) / W,
+        "share_fluid_locate": locate / W,
+        "share_fluid_kernel": kernel / W,
+        "share_fluid_solve": p["share_cfd"],
+        "share_io": p["share_io"],
+        "share_other": p["share_other"],
+        "peak_rss_gb": {"yade": ty.get("peak_rss_kib", 0) * 1024 / 1e9,
+                        "fluid": None if fluid_kib is None else fluid_kib * 1024 / 1e9},
+        "dt_fluid_s": case.coupling.dt_fluid_s,
+        "dem_steps_per_exchange": case.coupling.dem_steps_per_exchange,
+        "skips": {k: getattr(case.scene, k) for k in (
+            "frozen_depth_m", "sleep_move_d50", "sleep_wake_force",
+            "sleep_exclusion_radius_m", "sleep_at_release")},
+        "freezing_at_end": files.read_json(run_dir / "yade" / "final.json",
+                                           "final state").get("freezing"),
+        "requested_stretch_s": stretch_s,
+    }
+    return out
+
+
+def table(c: dict) -> str:
+    rows = [("DEM (YADE engines)", "share_dem"),
+            ("exchange, YADE side and wire (incl. the fluid's per-grain forces)",
+             "share_exchange_yade"),
+            ("fluid locate (YADE blocked)", "share_fluid_locate"),
+            ("fluid kernel map + fluid fraction (YADE blocked)", "share_fluid_kernel"),
+            ("fluid solve, not hidden", "share_fluid_solve"),
+            ("I/O", "share_io"), ("other", "share_other")]
+    lines = ["| part | share of wall |", "|---|---|"]
+    lines += [f"| {name} | {100 * c[k]:.1f} % |" for name, k in rows]
+    rss = c["peak_rss_gb"]
+    fluid_gb = "-" if rss["fluid"] is None else f"{rss['fluid']:.2f}"
+    lines += ["", f"{c['grains']} grains, {c['cells']} cells, {c['simulated_s']:.4g} s "
+              f"simulated in {c['wall_s']:.1f} s wall: **{c['wall_h_per_simulated_s']:.3g} h "
+              f"per simulated second**; effective {c['effective_particle_steps_per_s_per_core']:.3g}"
+              f" particle-steps/s/core ({100 * c['against_liggghts_raw']:.1f} % of LIGGGHTS's "
+              f"raw 4.1e6); peak RSS YADE {rss['yade']:.2f} GB, fluid {fluid_gb} GB; "
+              f"spin-up {c['spinup_wall_s']:.0f} s wall (not counted)"]
+    return "\n".join(lines)
+
+
+def command(args) -> int:
+    from scour.core.atomic import write_json, write_text
+    from scour.launch import prepare, run
+    stretch = args.stretch if args.stretch is not None else DEFAULT_STRETCH_S
+    over = list(getattr(args, "set", None) or [])
+    if getattr(args, "fluid_ranks", None):
+        over.append(f"run.fluid_ranks={args.fluid_ranks}")
+    c = paper_case(over, stretch)
+    out = Path(args.out or "runs/bench-paper")
+    run_dir = out / "run"
+    if not (args.reuse and (run_dir / "yade" / "timing.json").exists()):
+        run_dir = prepare.check_out(run_dir)
+        print(f"[bench] paper: {c.n_grains} grains (estimated), {c.n_cells} cells, spin-up "
+              f"{c.scene.spinup_time_s:g} s then {stretch:g} s measured -> {run_dir}",
+              flush=True)
+        run.launch(c, run_dir)
+    res = cost(run_dir, stretch)
+    write_json(out / "cost.json", res)
+    write_text(out / "cost.md", table(res) + "\n")
+    print(table(res))
+    print(f"[bench] cost: {out / 'cost.json'}")
+    return 0
