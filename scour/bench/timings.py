@@ -6,7 +6,8 @@ Sources (all real clocks, no estimates from models):
 - yade/timing.json: YADE's engine timing (O.timingEnabled) over the coupled loop, and
   the loop's wall time (time.perf_counter) = the run's wall time W here;
 - log.scourFoam.<rank>: per exchange the fluid's stage clocks (receive, locate,
-  map+eps, forces, send, sources; particleCoupling::exchange) and per step
+  map+eps, forces, send, sources; particleCoupling::exchange), the part of receive
+  it slept (slept; coupling.idle_sleep_fraction, idleWait.H) and per step
   "Timing: solve S s, write W s" (scourFoam.C).
 
 The two sides run in lockstep: at an exchange YADE sends the grains and waits
@@ -29,7 +30,8 @@ YADE's wait for the fluid is counted on the steps where the fluid did not wait f
 YADE's next grains (its next "receive" no longer than YADE's own packing time): there
 it is the fluid's post-exchange work minus YADE's mean work between exchanges. The busy_* figures
 are per side and overlap: busy_cfd is the fluid's solve time / W whether or not
-YADE was computing at the same time.
+YADE was computing at the same time. fluid_asleep is the part of fluid_idle the
+fluid slept instead of busy-polling in the count broadcast.
 """
 from __future__ import annotations
 
@@ -60,7 +62,8 @@ DEFINITIONS = {
                 "the DEM / wall",
     "overlap": "the fluid solves while YADE runs its DEM steps (lockstep MPMD): busy_cfd is "
                "the fluid's solve time / wall whether hidden or not; fluid_idle is the "
-               "fluid waiting for YADE",
+               "fluid waiting for YADE, fluid_asleep the part of it slept "
+               "(coupling.idle_sleep_fraction), the rest spent spinning in MPI",
 }
 
 
@@ -123,6 +126,7 @@ def analyse(run_dir) -> dict:
         return sum(r.get(key, 0.0) for r in ex)
     fluid_exchange = total("locate") + total("map+eps") + total("forces") + total("send")
     fluid_wait = total("receive")           # the fluid idle, waiting for YADE's grains
+    fluid_slept = total("slept")            # the part of it asleep, not spinning
     solve = sum(s for s, _ in steps)
     write = sum(w for _, w in steps)
     yade_between = W - foam                   # YADE work outside FoamCoupling
@@ -151,6 +155,7 @@ def analyse(run_dir) -> dict:
         "share_other": max(0.0, 1.0 - (dem + cfd + exchange + io) / W),
         "busy_dem": dem / W, "busy_cfd": (solve + total("sources")) / W,
         "busy_fluid_exchange": fluid_exchange / W, "fluid_idle": fluid_wait / W,
+        "fluid_asleep": fluid_slept / W,
         "particle_steps_per_s_per_core": grains * dem_steps / dem / threads if dem > 0 else None,
         "cell_steps_per_s": n_cells * len(steps) / solve if solve > 0 else None,
         "exchange_s_per_exchange": exchange / len(ex),
@@ -159,7 +164,8 @@ def analyse(run_dir) -> dict:
         "seconds": {"dem": dem, "foam_coupling_yade": foam, "wait_for_fluid": wait_fluid,
                     "exchange": exchange, "cfd_critical": cfd, "fluid_solve": solve,
                     "fluid_write": write, "fluid_write_critical": write_crit,
-                    "yade_io": yade_io, "fluid_wait_for_yade": fluid_wait},
+                    "yade_io": yade_io, "fluid_wait_for_yade": fluid_wait,
+                    "fluid_slept": fluid_slept},
         "definitions": DEFINITIONS,
     }
     return out
@@ -218,6 +224,7 @@ def table(p: dict) -> str:
                  + (f"; exchange {p['exchange_s_per_exchange']:.3g} s per exchange "
                     f"({p['exchange_us_per_grain']:.2g} us per grain); fluid busy "
                     f"{pct(p['busy_cfd'])} solving, idle {pct(p['fluid_idle'])} waiting for YADE"
+                    + (f" ({pct(p['fluid_asleep'])} asleep)" if p.get("fluid_asleep") else "")
                     if "exchange_s_per_exchange" in p else ""))
     return "\n".join(lines)
 

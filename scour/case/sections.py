@@ -239,6 +239,13 @@ class Coupling(Section):
     rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
     force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
                              doc="YADE FoamCoupling isGaussianInterp False/True")
+    idle_sleep_fraction: float = si("1", 0.0, lo=0.0, hi=0.99,
+                                    doc="the fluid ranks sleep this part of their expected "
+                                        "wait for YADE's DEM steps (the smallest of the "
+                                        "last 3 waits) before the blocking count "
+                                        "broadcast, instead of busy-polling in it: frees "
+                                        "the core, changes only timing (0: off, always "
+                                        "spin)")
     terminate_signal: str = si("", "negative", choices=("negative", "ten"),
                                doc="how YADE ends the run: a negative count (ours; any "
                                    "particle count allowed) or killMPI()'s 10")

@@ -213,7 +213,9 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
             "forces": {"pressure": "true" if c.pressure_force else "false",
                        "rotationalDrag": "true" if c.rotational_drag else "false"},
             "exchange": {"forceExchange": c.force_exchange,
-                         "terminateSignal": c.terminate_signal},
+                         "terminateSignal": c.terminate_signal,
+                         # sleep before the count broadcast (idleWait.H)
+                         "idleSleepFraction": repr(c.idle_sleep_fraction)},
             "diagnostics": {"checkMomentumBalance":
                             "true" if c.check_momentum_balance else "false"},
         })

@@ -347,6 +347,9 @@ def test_bad_csv_studies(calls, tmp_path, kv):
     text = as_override(v)
     assume("," not in text and "\n" not in text and text.strip() and
            not text.strip().startswith("#"))
+    # a CSV cell's double quotes are CSV quoting: '"1.0"' (the string 1.0 as a --set
+    # override) is the number 1.0 there, which may be a good value
+    assume(not text.strip().startswith('"'))
     parsed = parse_value(text.strip())
     assume(not (f.type == "str" and parsed in f.metadata["choices"]))
     p = tmp_path / "study.csv"

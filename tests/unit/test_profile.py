@@ -8,9 +8,10 @@ from scour.bench import timings as profile
 from conftest import ROOT
 
 
-def _run_dir(tmp_path, receive_s, solve_s):
+def _run_dir(tmp_path, receive_s, solve_s, slept_s=None):
     """3 exchanges of 1,024 grains; YADE: 10 s DEM, 1 s FoamCoupling, 0.5 s I/O, wall 12 s."""
     c = case_mod.load(ROOT / "cases" / "resting_bed")
+    tmp_path.mkdir(parents=True, exist_ok=True)
     case_mod.save_json(c, tmp_path / "case.json")
     (tmp_path / "yade").mkdir()
     eng = [("contacts", "InteractionLoop", 9.0, 30), ("newton", "NewtonIntegrator", 1.0, 30),
@@ -21,8 +22,11 @@ def _run_dir(tmp_path, receive_s, solve_s):
         "engines": [{"label": l, "class": k, "exec_s": s, "count": n} for l, k, s, n in eng]}))
     lines = []
     for k in range(3):
-        lines.append(f"Coupling: 1024 grains, stage wall s: receive {receive_s[k]}, locate 0.1, "
-                     f"map+eps 0.1, forces 0.05, send 0.05, sources 0.01, kernel lists rebuilt 0")
+        # the solver's line since idleWait: the part of receive slept follows it
+        slept = "" if slept_s is None else f", slept {slept_s[k]}"
+        lines.append(f"Coupling: 1024 grains, stage wall s: receive {receive_s[k]}{slept}, "
+                     f"locate 0.1, map+eps 0.1, forces 0.05, send 0.05, sources 0.01, "
+                     f"kernel lists rebuilt 0, kernel weights kept 0")
         lines.append(f"Timing: solve {solve_s[k]} s, write 0.001 s")
     (tmp_path / "log.scourFoam.1").write_text("\n".join(lines) + "\n")
     return tmp_path
@@ -49,6 +53,21 @@ def test_fluid_bound_steps_move_time_to_cfd(tmp_path):
     wait = 2 * (0.01 + 4.0 + 0.001 - 11 / 3)      # the last step has no next exchange
     assert p["seconds"]["wait_for_fluid"] == pytest.approx(wait)
     assert p["share_cfd"] > 0 and p["share_exchange"] == pytest.approx((1.0 - wait) / 12)
+
+
+def test_slept_part_of_the_wait_is_read(tmp_path):
+    # coupling.idle_sleep_fraction: the stage line carries the part of receive slept;
+    # the shares are those of the same run spinning, fluid_asleep tells sleep from spin
+    spin = profile.analyse(_run_dir(tmp_path / "spin", [0.001, 3.0, 3.0], [0.2] * 3))
+    slept = profile.analyse(_run_dir(tmp_path / "slept", [0.001, 3.0, 3.0], [0.2] * 3,
+                                     slept_s=[0.0, 2.7, 2.7]))
+    assert slept["seconds"]["fluid_slept"] == pytest.approx(5.4)
+    assert slept["fluid_asleep"] == pytest.approx(5.4 / 12)
+    assert spin["fluid_asleep"] == 0 and spin["seconds"]["fluid_slept"] == 0
+    for k in ("share_dem", "share_cfd", "share_exchange", "share_io", "fluid_idle"):
+        assert slept[k] == pytest.approx(spin[k])
+    assert "(45.0 % asleep)" in profile.table(slept)
+    assert "asleep" not in profile.table(spin)
 
 
 def test_run_without_timing_is_refused(tmp_path):

@@ -25,6 +25,18 @@ def test_coupling_properties_from_case(tmp_path):
     assert int(dec["numberOfSubdomains"]) == c.run.fluid_ranks
 
 
+def test_idle_sleep_fraction_reaches_the_solver(tmp_path):
+    # coupling.idle_sleep_fraction: the fluid sleeps that part of its expected wait
+    # for YADE before the count broadcast (idleWait.H); 0, the default, never sleeps
+    for value, over in ((0.0, []), (0.9, ["coupling.idle_sleep_fraction=0.9"])):
+        c = case_mod.load(ROOT / "cases" / "resting_bed", over)
+        assert c.coupling.idle_sleep_fraction == value
+        render_foam.write_case(c, tmp_path / str(value))
+        cp = ParsedParameterFile(str(tmp_path / str(value) / "constant" / "couplingProperties"))
+        assert float(cp["exchange"]["idleSleepFraction"]) == value
+        assert cp["exchange"]["forceExchange"] == "point"
+
+
 def test_wall_and_history_options_reach_the_solver(tmp_path):
     c = case_mod.load(ROOT / "cases" / "tencate2002")
     render_foam.write_case(c, tmp_path)

@@ -115,7 +115,7 @@ void Foam::yade::couplingDiagnostics::printStages
 ) const
 {
     Info<< "Coupling: " << nGrains << " grains, stage wall s: receive "
-        << t.receive << ", locate " << t.locate << ", map+eps " << t.map
+        << t.receive << ", slept " << t.slept << ", locate " << t.locate << ", map+eps " << t.map
         << ", forces " << t.forces << ", send " << t.send << ", sources "
         << t.sources << ", kernel lists rebuilt " << nRebuilt
         << ", kernel weights kept " << nKept << endl;

@@ -13,8 +13,9 @@ Description
         sum |F_c|, in postProcessing/momentumBalance.dat (a warning above
         1e-8 for explicit drag, where it must hold to round-off);
       - the wall time of each exchange stage, one log line per exchange
-        ("Coupling: N grains, stage wall s: ...", read by scour/profile.py;
-        "receive" holds this rank's wait for YADE's DEM steps);
+        ("Coupling: N grains, stage wall s: ...", read by
+        scour/bench/timings.py; "receive" holds this rank's wait for YADE's
+        DEM steps, "slept" the part of it spent asleep, idleWait.H);
       - a warning when YADE's steps per exchange do not add up to the fluid
         step (the clocks drift apart), and when grains leave the mesh;
       - each grain's forces at the write times,
@@ -46,6 +47,8 @@ namespace yade
 struct stageTimes
 {
     scalar receive = 0;
+    //- Part of receive asleep before the count broadcast
+    scalar slept = 0;
     scalar locate = 0;
     scalar map = 0;
     scalar forces = 0;

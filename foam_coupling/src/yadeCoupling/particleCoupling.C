@@ -83,7 +83,11 @@ Foam::yade::particleCoupling::particleCoupling
         (
             selectByName(exchangeDict, "terminateSignal", {"negative", "ten"}) == 1,
             selectByName(exchangeDict, "forceExchange", {"point", "gaussianSum"}) == 1,
-            nFluid
+            nFluid,
+            // Sleep before the count broadcast (idleWait.H); optional, 0: never
+            exchangeDict.found("idleSleepFraction")
+          ? boundedEntry(exchangeDict, "idleSleepFraction", 0, 0.99, false, false)
+          : 0
         )
     );
     diagnostics_.reset
@@ -92,7 +96,13 @@ Foam::yade::particleCoupling::particleCoupling
     );
 
     Info<< "Coupling: YADE FoamCoupling, world rank " << exchange_->worldRank()
-        << ", " << nFluid << " fluid rank(s)" << nl << endl;
+        << ", " << nFluid << " fluid rank(s)";
+    if (exchange_->idle().fraction() > 0)
+    {
+        Info<< ", sleeping " << exchange_->idle().fraction()
+            << " of the expected wait for YADE";
+    }
+    Info<< nl << endl;
 }
 
 
@@ -106,15 +116,23 @@ bool Foam::yade::particleCoupling::exchange()
 
     // Wall time of each stage, in the log: where an exchange's cost goes.
     // "receive" starts before the count, so it holds this rank's wait for
-    // YADE's DEM steps (scour/profile.py reads it as the fluid's idle time).
+    // YADE's DEM steps (scour/bench/timings.py reads it as the fluid's idle
+    // time); "slept" is the part of it spent asleep (idleWait), not spinning.
     clockTime clock;
     if (!grains.receiveCount())
     {
         Info<< "Coupling: YADE ended the run after " << nExchanges_
-            << " exchanges" << nl << endl;
+            << " exchanges";
+        if (grains.idle().fraction() > 0)
+        {
+            Info<< ", slept " << grains.idle().totalSlept()
+                << " s waiting for YADE";
+        }
+        Info<< nl << endl;
         return false;
     }
     stageTimes t;
+    t.slept = grains.idle().slept();
     grains.receiveParticles();
     t.receive = clock.timeIncrement();
 

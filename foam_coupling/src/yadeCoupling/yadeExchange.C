@@ -22,7 +22,8 @@ yadeExchange::yadeExchange
 (
     bool tenTerminates,
     bool gaussianSum,
-    label nFluidRanks
+    label nFluidRanks,
+    scalar idleSleepFraction
 )
 :
     ownsMpi_(false),
@@ -30,7 +31,8 @@ yadeExchange::yadeExchange
     worldSize_(0),
     tenTerminates_(tenTerminates),
     gaussianSum_(gaussianSum),
-    nParticles_(0)
+    nParticles_(0),
+    idle_(idleSleepFraction)
 {
     int initialised = 0;
     MPI_Initialized(&initialised);
@@ -93,7 +95,11 @@ yadeExchange::~yadeExchange()
 bool yadeExchange::receiveCount()
 {
     int n = 0;
+    // Most of the wait for YADE's DEM steps asleep, the rest in the blocking
+    // Bcast (YADE's side is fixed: no nonblocking collective to match it)
+    idle_.begin();
     MPI_Bcast(&n, 1, MPI_INT, yadeRank, MPI_COMM_WORLD);
+    idle_.end();
     if (n < 0 || (tenTerminates_ && n == killMpiCount))
     {
         nParticles_ = 0;

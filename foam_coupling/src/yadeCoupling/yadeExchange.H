@@ -13,7 +13,9 @@ Description
     split made by the patched libPstream (K >= 2) or by start() (K = 1).
 
     Per exchange, in this order (protocol spec section 3.2):
-      S1 receiveCount()      Bcast int n (10 or < 0: terminate)
+      S1 receiveCount()      Bcast int n (10 or < 0: terminate), after
+                             sleeping through most of the expected wait
+                             for YADE (idleWait; idleSleepFraction 0: not)
       S2 receiveParticles()  Bcast 10 n doubles
       S3 findOwners()        n x Allreduce(MAX) of world rank / MPI_PROC_NULL
       S4 sendForces()        owner Sends 6 doubles per particle, tag 1005,
@@ -32,6 +34,7 @@ SourceFiles
 #include "labelList.H"
 #include "boolList.H"
 #include "vectorList.H"
+#include "idleWait.H"
 
 namespace Foam
 {
@@ -63,13 +66,23 @@ class yadeExchange
         //- Owner world rank per particle (< 0: found nowhere)
         List<int> owners_;
 
+        //- The sleep before S1, and the waits it is estimated from
+        idleWait idle_;
+
 
 public:
 
     // Constructors
 
-        //- Initialise MPI when OpenFOAM did not (K = 1) and check the layout
-        yadeExchange(bool tenTerminates, bool gaussianSum, label nFluidRanks);
+        //- Initialise MPI when OpenFOAM did not (K = 1) and check the
+        //  layout; sleep idleSleepFraction of the expected wait before S1
+        yadeExchange
+        (
+            bool tenTerminates,
+            bool gaussianSum,
+            label nFluidRanks,
+            scalar idleSleepFraction
+        );
 
     //- Destructor: finalises MPI if it was initialised here
     ~yadeExchange();
@@ -82,6 +95,9 @@ public:
 
         //- S1: returns false when YADE says the run is over
         bool receiveCount();
+
+        //- The sleep before S1 (slept(): before the last one, s)
+        const idleWait& idle() const { return idle_; }
 
         //- S2
         void receiveParticles();
