@@ -173,6 +173,8 @@ def main(argv=None) -> int:
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s "
                                                   "(scour: every run's end, default 2.5)")
     b.add_argument("--only", help="scour: settings to run again, comma-separated")
+    b.add_argument("--accuracy", action="store_true",
+                   help="paper: the skips against full runs on scour-paper-tiny, two seeds")
     b.add_argument("--stretch", type=float,
                    help="paper: simulated seconds measured after the spin-up (default 0.01)")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")

@@ -128,8 +128,17 @@ def table(c: dict) -> str:
 def command(args) -> int:
     from scour.core.atomic import write_json, write_text
     from scour.launch import prepare, run
-    stretch = args.stretch if args.stretch is not None else DEFAULT_STRETCH_S
     over = list(getattr(args, "set", None) or [])
+    if getattr(args, "accuracy", False):
+        out = Path(args.out or "runs/bench-paper-accuracy")
+        a = accuracy(out, over, args.stretch if args.stretch is not None else 0.03,
+                     reuse=args.reuse)
+        write_json(out / "accuracy.json", a)
+        write_text(out / "accuracy.md", accuracy_table(a) + "\n")
+        print(accuracy_table(a))
+        print(f"[bench] accuracy: {out / 'accuracy.json'}")
+        return 0
+    stretch = args.stretch if args.stretch is not None else DEFAULT_STRETCH_S
     if getattr(args, "fluid_ranks", None):
         over.append(f"run.fluid_ranks={args.fluid_ranks}")
     c = paper_case(over, stretch)
@@ -147,3 +156,79 @@ def command(args) -> int:
     print(table(res))
     print(f"[bench] cost: {out / 'cost.json'}")
     return 0
+
+
+# ---------------------------------------------------------------- accuracy of the skips
+ACCURACY_CASE = "scour-paper-tiny"
+ACCURACY_SEEDS = (1, 2)
+NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false"]
+ACCURACY_METRICS = ("max_scour_depth_m", "scour_hole_volume_m3", "max_deposition_near_pile_m",
+                    "near_pile_change_rms_m")
+
+
+def _near_pile_change_rms(run_dir: Path) -> float:
+    """RMS of the bed change (last snapshot - t = 0) over the columns within 1 D of the
+    pile axis: how much the bed moved where it can move."""
+    import numpy as np
+    from postproc.bed import BedRun
+    bed = BedRun(run_dir)
+    dz = bed.dz(bed.surface(bed.names[-1]))
+    g, p = bed.grid, bed.pile
+    X, Y = np.meshgrid(g.xc, g.yc)
+    near = np.hypot(X - p.x_m, Y - p.y_m) < p.diameter_m
+    return float(np.sqrt(np.nanmean(np.where(near, dz, np.nan) ** 2)))
+
+
+def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
+    """scour-paper-tiny with the skips and without, on two bed seeds: the bed change and
+    the scour metrics of each pair against the seed-to-seed spread of the full runs."""
+    from scour.core import files
+    from scour.core.paths import resolve_case
+    from scour.launch import prepare, run
+    rows = []
+    for seed in ACCURACY_SEEDS:
+        for label, extra in (("skips", []), ("full", NO_SKIPS)):
+            over = list(overrides) + extra + [f"scene.seed={seed}"]
+            c = case_mod.load(resolve_case(ACCURACY_CASE), over)
+            over.append(f"run.end_time_s={c.scene.spinup_time_s + stretch_s!r}")
+            c = case_mod.load(resolve_case(ACCURACY_CASE), over)
+            run_dir = out / f"seed{seed}-{label}"
+            if not (reuse and (run_dir / "metrics.json").exists()):
+                run_dir = prepare.check_out(run_dir)
+                print(f"[bench] paper accuracy: seed {seed}, {label} -> {run_dir}", flush=True)
+                from scour.launch import finish
+                finish.finish(c, run_dir, run.launch(c, run_dir))
+            m = files.read_json(run_dir / "metrics.json", "metrics")
+            row = {"seed": seed, "setting": label, "wall_s": m["wall_s"],
+                   "grains": m["grains_initial"]}
+            row.update({k: m["bed"][k] for k in ACCURACY_METRICS[:3]})
+            row["near_pile_change_rms_m"] = _near_pile_change_rms(run_dir)
+            rows.append(row)
+    get = {(r["seed"], r["setting"]): r for r in rows}
+    verdict = {}
+    for k in ACCURACY_METRICS:
+        spread = abs(get[(1, "full")][k] - get[(2, "full")][k])
+        diffs = [abs(get[(s, "skips")][k] - get[(s, "full")][k]) for s in ACCURACY_SEEDS]
+        verdict[k] = {"seed_spread": spread, "skips_minus_full": diffs,
+                      "within_spread": all(d <= spread for d in diffs)}
+    speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in ACCURACY_SEEDS]
+    return {"case": ACCURACY_CASE, "stretch_s": stretch_s, "rows": rows, "verdict": verdict,
+            "speedup": speed}
+
+
+def accuracy_table(a: dict) -> str:
+    lines = ["| seed | setting | grains | wall s | max scour mm | hole volume mm3 | "
+             "max deposition mm | near-pile change rms mm |", "|---|---|---|---|---|---|---|---|"]
+    for r in a["rows"]:
+        lines.append(f"| {r['seed']} | {r['setting']} | {r['grains']} | {r['wall_s']:.1f} | "
+                     f"{1e3 * r['max_scour_depth_m']:.4f} | {1e9 * r['scour_hole_volume_m3']:.4f} | "
+                     f"{1e3 * r['max_deposition_near_pile_m']:.4f} | "
+                     f"{1e3 * r['near_pile_change_rms_m']:.4f} |")
+    lines.append("")
+    for k, v in a["verdict"].items():
+        lines.append(f"- {k}: |skips - full| = "
+                     f"{', '.join(f'{d:.3g}' for d in v['skips_minus_full'])} against the seed "
+                     f"spread {v['seed_spread']:.3g}: "
+                     f"{'within' if v['within_spread'] else 'NOT within'}")
+    lines.append(f"- wall time full / skips: {', '.join(f'{s:.2f}x' for s in a['speedup'])}")
+    return "\n".join(lines)
