@@ -77,6 +77,12 @@ WAKE_FACTOR = 5.0
 # must move (and wake it by motion) first. At paper scale (3.9e5 grains, 5.9 d50 deep)
 # this keeps the per-check force scan to the bed's top layers.
 EXPOSED_D50 = 1.5
+# Static grains far from every moving grain leave the collider (no bound): at paper
+# scale its bounds update and sort over all 3.5e5 bodies took 2 s a run (measured,
+# 38 runs in 800 steps). A static grain keeps its bound while a moving grain is in its
+# block of BOUND_BLOCK_D50 on a side or the 26 around it: 1.6 mm of margin at 270 um,
+# against at most 0.5 mm a grain moves in a check interval at 0.1 m/s.
+BOUND_BLOCK_D50 = 6.0
 
 
 class Freezer:
@@ -138,6 +144,13 @@ class Freezer:
                 self._index_sleeper(b)
         self._moving_columns = set()   # columns that held moving grains at the last wake
         self._first_wake = True
+        # static grains by bound block, and those without a bound now
+        self._block_statics = {}
+        for i in self.frozen:
+            self._add_block_static(O.bodies[i])
+        for i in self.asleep:
+            self._add_block_static(O.bodies[i])
+        self._unbounded = {b.id for b in static if not b.bounded}
         self._frozen_columns = None   # column -> [(top z, id)], highest first
         self.last_pos = {}        # moving grain id -> position at the last check
         self.quiet = set()        # moving grains quiet at the last check
@@ -152,6 +165,46 @@ class Freezer:
 
     def _column(self, x, y):
         return int(math.floor((x - self.x0) / self.h)), int(math.floor(y / self.h))
+
+    # ------------------------------------------------------------ bounds
+    def _block(self, p):
+        h = BOUND_BLOCK_D50 * self.d50
+        return (int(math.floor((p[0] - self.x0) / h)), int(math.floor(p[1] / h)),
+                int(math.floor(p[2] / h)))
+
+    def _add_block_static(self, b):
+        self._block_statics.setdefault(self._block(b.state.pos), set()).add(b.id)
+
+    def _remove_block_static(self, b):
+        """b moves again: out of the static blocks, and bounded."""
+        self._block_statics.get(self._block(b.state.pos), set()).discard(b.id)
+        if b.id in self._unbounded:
+            b.bounded = True
+            self._unbounded.discard(b.id)
+
+    def _update_bounds(self):
+        """Bound the static grains near moving ones, unbind the rest; True if any
+        changed (the collider must then be a fresh one)."""
+        near = {(bx + a, by + c, bz + e)
+                for bx, by, bz in {self._block(b.state.pos) for b in self._moving_bodies()}
+                for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
+        changed = 0
+        for k, ids in self._block_statics.items():
+            if k in near:
+                for i in ids & self._unbounded:
+                    O.bodies[i].bounded = True
+                    self._unbounded.discard(i)
+                    changed += 1
+            else:
+                for i in ids - self._unbounded:
+                    b = O.bodies[i]
+                    if b is None or b.dynamic:
+                        continue
+                    b.bounded = False
+                    b.bound = None
+                    self._unbounded.add(i)
+                    changed += 1
+        return changed > 0
 
     # ------------------------------------------------------------ sleeper index
     def _index_sleeper(self, b):
@@ -209,7 +262,7 @@ class Freezer:
         The depth rule runs first: its first pass wakes the frozen grains within
         frozen_depth_m of the rough surface's low points (a quarter of the frozen
         grains on the paper's bed), and those outside the radius sleep too."""
-        self.wake()
+        self.wake(defer=True)
         bodies = self._moving_bodies()
         ids = [b.id for b in bodies if self._may_sleep(b.state.pos)]
         for i in ids:
@@ -219,6 +272,7 @@ class Freezer:
         self.last_pos.update({b.id: b.state.pos for b in bodies if b.id in self.moving})
         self._drop_static_pairs(ids)
         self.slept += len(ids)
+        self._update_bounds()
         self._fresh_collider()
         self.log(f"sleeping: {len(ids)} grains asleep at the release ({len(self.moving)} "
                  f"moving within {self.awake_r:g} m of the pile axis, "
@@ -265,7 +319,10 @@ class Freezer:
         if self.paused:
             return 0
         changed = self.sleep_and_wake() if self.sleep_move > 0 else False
-        return self.wake(refresh=changed)
+        woke = self.wake(defer=True)
+        if self._update_bounds() or changed or woke:
+            self._fresh_collider()
+        return woke
 
     def _cell(self, p):
         """The 3-D cell (COLUMN_D50 * d50 on a side) of a position, for sleeping."""
@@ -275,14 +332,14 @@ class Freezer:
         """Outside scene.sleep_exclusion_radius_m of the pile axis."""
         return sand_bed.off_pile_axis(self.pile_xy, p[0], p[1], self.awake_r)
 
-    @staticmethod
-    def _make_dynamic(b):
+    def _make_dynamic(self, b):
         """A frozen or sleeping grain moves again: the moving bit, not the static one.
         Its mask still shares bit 1 with the static bodies (the collider pairs
         bodies whose masks share a bit) and differs from theirs (pairs of equal
         masks with the static bit are skipped)."""
         b.dynamic = True
         b.groupMask = 1 | sand_bed.MOVING_MASK
+        self._remove_block_static(b)
 
     def _moving_bodies(self):
         """The moving grains' bodies; grains erased since (left the domain) drop out."""
@@ -357,14 +414,16 @@ class Freezer:
         # and 842 wall-asleep contacts, 38 % of all, computed for nothing)
         b.groupMask = 1 | sand_bed.STATIC_MASK
         self._index_sleeper(b)
+        self._add_block_static(b)
         self.moving.discard(i)
         self.last_pos.pop(i, None)
 
-    def wake(self, refresh=False):
+    def wake(self, refresh=False, defer=False):
         """Wake the frozen grains the surface has come down to; returns how many.
-        refresh: a new collider is needed anyway (grains slept or woke)."""
+        refresh: a new collider is needed anyway (grains slept or woke); defer: the
+        caller makes the fresh collider (check(), after the bounds)."""
         if self.paused or not self.frozen:
-            if refresh:
+            if refresh and not defer:
                 self._fresh_collider()
             return 0
         # moving grains and sleepers make the surface: the moving ones walked now,
@@ -428,7 +487,7 @@ class Freezer:
             self.woken += len(woke)
             self.log(f"freezing: {len(woke)} deep grains woke at t = {O.time:.5g} s "
                      f"({len(keep)} still frozen)")
-        if woke or refresh:
+        if (woke or refresh) and not defer:
             self._fresh_collider()
         return len(woke)
 

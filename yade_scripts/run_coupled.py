@@ -203,6 +203,7 @@ def release():
     hold_contacts(False)
     if state.get("freezer") is not None:
         state["freezer"].paused = False
+        next(e for e in O.engines if e.label == "newton").dead = False
     for b in state.pop("held", []):
         body = O.bodies[b]
         if body is not None:
@@ -235,6 +236,11 @@ def start_freezing():
                                         asleep_ids=resumed.get("asleep"))
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     state["freezer"].paused = bool(state.get("held"))
+    if state["freezer"].paused:
+        # nothing moves while held: the integrator's pass over every body is
+        # skipped too (0.08 s a step on the paper's bed); off here only, so the
+        # runs without a freezer stay bit for bit what they were
+        next(e for e in O.engines if e.label == "newton").dead = True
     every = N * freezing.WAKE_EVERY_EXCHANGES
     if state["freezer"].wake_force > 0:
         # the sleepers' contact forces just ahead of the fluid's, on the same
