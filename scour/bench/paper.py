@@ -162,21 +162,30 @@ def command(args) -> int:
 ACCURACY_CASE = "scour-paper-tiny"
 ACCURACY_SEEDS = (1, 2)
 NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false"]
+# the bed's metrics (metrics.json, the whole bed within 3 D of the pile), then the same
+# change within the sleep exclusion radius (where every grain above the frozen layer
+# moves in both runs) and outside it (where the skips put the bed to sleep)
 ACCURACY_METRICS = ("max_scour_depth_m", "scour_hole_volume_m3", "max_deposition_near_pile_m",
-                    "near_pile_change_rms_m")
+                    "inside_max_scour_m", "inside_change_rms_m", "outside_max_scour_m",
+                    "outside_change_rms_m")
 
 
-def _near_pile_change_rms(run_dir: Path) -> float:
-    """RMS of the bed change (last snapshot - t = 0) over the columns within 1 D of the
-    pile axis: how much the bed moved where it can move."""
+def _change_inside_outside(run_dir: Path, radius_m: float) -> dict:
+    """Maximum scour and RMS of the bed change (last snapshot - t = 0) over the columns
+    within radius_m of the pile axis and beyond it."""
     import numpy as np
     from postproc.bed import BedRun
     bed = BedRun(run_dir)
     dz = bed.dz(bed.surface(bed.names[-1]))
     g, p = bed.grid, bed.pile
     X, Y = np.meshgrid(g.xc, g.yc)
-    near = np.hypot(X - p.x_m, Y - p.y_m) < p.diameter_m
-    return float(np.sqrt(np.nanmean(np.where(near, dz, np.nan) ** 2)))
+    r = np.hypot(X - p.x_m, Y - p.y_m)
+    out = {}
+    for name, region in (("inside", r < radius_m), ("outside", r >= radius_m)):
+        d = np.where(region & np.isfinite(dz), dz, np.nan)
+        out[f"{name}_max_scour_m"] = float(max(0.0, -np.nanmin(d)))
+        out[f"{name}_change_rms_m"] = float(np.sqrt(np.nanmean(d ** 2)))
+    return out
 
 
 def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
@@ -202,7 +211,8 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
             row = {"seed": seed, "setting": label, "wall_s": m["wall_s"],
                    "grains": m["grains_initial"]}
             row.update({k: m["bed"][k] for k in ACCURACY_METRICS[:3]})
-            row["near_pile_change_rms_m"] = _near_pile_change_rms(run_dir)
+            row.update(_change_inside_outside(
+                run_dir, case_mod.load(resolve_case(ACCURACY_CASE)).scene.sleep_exclusion_radius_m))
             rows.append(row)
     get = {(r["seed"], r["setting"]): r for r in rows}
     verdict = {}
@@ -218,12 +228,14 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
 
 def accuracy_table(a: dict) -> str:
     lines = ["| seed | setting | grains | wall s | max scour mm | hole volume mm3 | "
-             "max deposition mm | near-pile change rms mm |", "|---|---|---|---|---|---|---|---|"]
+             "max deposition mm | inside R: max scour / change rms mm | "
+             "outside R: max scour / change rms mm |", "|---|---|---|---|---|---|---|---|---|"]
     for r in a["rows"]:
         lines.append(f"| {r['seed']} | {r['setting']} | {r['grains']} | {r['wall_s']:.1f} | "
                      f"{1e3 * r['max_scour_depth_m']:.4f} | {1e9 * r['scour_hole_volume_m3']:.4f} | "
                      f"{1e3 * r['max_deposition_near_pile_m']:.4f} | "
-                     f"{1e3 * r['near_pile_change_rms_m']:.4f} |")
+                     f"{1e3 * r['inside_max_scour_m']:.4f} / {1e3 * r['inside_change_rms_m']:.4f} | "
+                     f"{1e3 * r['outside_max_scour_m']:.4f} / {1e3 * r['outside_change_rms_m']:.4f} |")
     lines.append("")
     for k, v in a["verdict"].items():
         lines.append(f"- {k}: |skips - full| = "
