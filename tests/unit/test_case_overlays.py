@@ -95,10 +95,16 @@ def test_base_must_be_a_string(tmp_path):
 def test_every_sand_bed_case_names_the_shared_base():
     sand = sorted(d.name for d in CASES.iterdir() if (d / "case.toml").exists()
                   and case_mod.load(d).scene.kind == "sand_bed")
-    assert sand == ["scour-demo", "scour-paper", "scour-study-base", "scour-tiny"]
+    assert sand == ["scour-demo", "scour-paper", "scour-paper-tiny", "scour-study-base",
+                    "scour-tiny"]
     for name in sand:
-        data = tomllib.loads((CASES / name / "case.toml").read_text())
-        assert (CASES / name / data["base"]).resolve() == BASE.resolve(), name
+        # directly, or through another case that does (scour-paper-tiny: scour-paper)
+        path = CASES / name / "case.toml"
+        for _ in range(3):
+            path = (path.parent / tomllib.loads(path.read_text())["base"]).resolve()
+            if path == BASE.resolve():
+                break
+        assert path == BASE.resolve(), name
 
 
 @pytest.mark.parametrize("name", ["scour-demo", "scour-paper", "scour-study-base", "scour-tiny"])
