@@ -35,6 +35,15 @@ Deposition (``deposit``) is a preparation job, not the physics run:
 - then every grain whose top (z + r) is above T is removed and the bed settles
   again (same criterion), so the top is flat at T within a grain.
 
+Tiling (scene.bed_tile_m = [Lx, Ly], for beds too large to deposit here in one
+piece): one Lx x Ly tile is deposited as above, without the pile, in a YADE cell
+periodic in x and y (the floor a grid of facets: the periodic collider refuses a
+body wider than half the cell, and an infinite wall hangs it), then repeated over
+the bed. Copies of a periodic packing join as the packing continues across its
+cell faces: the seams are invisible (docs/sand-bed.md has the measured strips).
+Grains of the copies that stick out of the bed (x0, x1, y = 0, W) or overlap the
+pile circle are dropped.
+
 The deposited bed depends only on the parameters in ``bed_parameters`` (their
 hash is ``bed_key``); ``load_or_deposit`` reuses <cache_dir>/bed-<key>.csv.
 
@@ -89,6 +98,11 @@ SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
+# How a tiled bed's tile is deposited, part of the key of tiled beds only. 'periodic':
+# in a cell periodic in x and y (the first tiled beds, deposited between walls, had a
+# looser wall-flat plane at every seam; they are not reused).
+TILING = "periodic"
+FLOOR_FACETS_PER_SIDE = 3   # periodic floor: facets a third of the cell (< half: collider)
 
 
 class BedError(RuntimeError):
@@ -135,7 +149,8 @@ def bed_parameters(case):
         "seed": int(case["scene"]["seed"]),
         "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
         "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"]),
-    } | ({"bed_tile_m": _tile(case)} if _tile(case) else {})   # old keys stay valid
+    } | ({"bed_tile_m": _tile(case), "bed_tiling": TILING}     # untiled keys unchanged
+         if _tile(case) else {})
 
 
 def _tile(case):
@@ -248,10 +263,14 @@ def add_channel_walls(case, mat):
 _deposit_scene = None
 
 
+def _collider():
+    return InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()])
+
+
 def _engines(gravity):
     return [
         ForceResetter(),
-        InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()]),
+        _collider(),
         InteractionLoop(
             [Ig2_Sphere_Sphere_ScGeom(), Ig2_Wall_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()],
             [Ip2_ViscElMat_ViscElMat_ViscElPhys()],
@@ -260,17 +279,21 @@ def _engines(gravity):
     ]
 
 
-def _cloud(case, n_grains, z_min, z_top_guess):
-    """makeCloud of n_grains in [x0, x1] x [0, W] x [z_min, z]: grows z until they fit."""
+def _cloud(case, n_grains, z_min, z_top_guess, periodic=False):
+    """makeCloud of n_grains in [x0, x1] x [0, W] x [z_min, z]: grows z until they fit.
+    periodic: centres anywhere in x and y, no overlap with the periodic images (the
+    cloud is periodic in z too: its centres from z_min + the largest radius to z)."""
     g = case["grains"]
     _, x0, x1 = _bed(case)
     W, r50 = _width(case), 0.5 * float(g["diameter_m"])
     z = z_top_guess
+    lo = z_min + r50 * (1 + float(g["diameter_spread"])) if periodic else z_min
     for _ in range(8):
         sp = pack.SpherePack()
-        got = sp.makeCloud((x0, 0.0, z_min), (x1, W, z), rMean=r50,
+        kw = {"periodic": True} if periodic else {}
+        got = sp.makeCloud((x0, 0.0, lo), (x1, W, z), rMean=r50,
                            rRelFuzz=float(g["diameter_spread"]), num=n_grains,
-                           seed=int(case["scene"]["seed"]))
+                           seed=int(case["scene"]["seed"]), **kw)
         if got >= n_grains:
             return [(c[0], c[1], c[2], r) for c, r in sp], z
         z = z_min + 1.25 * (z - z_min)
@@ -323,9 +346,27 @@ def _slice_volume(zc, r, a, b):
     return f(hi) - f(lo)
 
 
-def _deposit(case, with_pile=True):
-    """deposit() plus statistics; with_pile=False deposits a tile (no pile facets)."""
+def _floor_facets(lx, ly, mat):
+    """The floor z = 0 of a periodic lx x ly cell: FLOOR_FACETS_PER_SIDE^2 squares of
+    two fixed facets each, every one narrower than half the cell."""
+    n = FLOOR_FACETS_PER_SIDE
+    facets = []
+    for i in range(n):
+        for j in range(n):
+            xa, xb, ya, yb = i * lx / n, (i + 1) * lx / n, j * ly / n, (j + 1) * ly / n
+            a, b, c, d = (xa, ya, 0.0), (xb, ya, 0.0), (xb, yb, 0.0), (xa, yb, 0.0)
+            facets.append(utils.facet([a, b, c], fixed=True, material=mat))
+            facets.append(utils.facet([a, c, d], fixed=True, material=mat))
+    return O.bodies.append(facets)
+
+
+def _deposit(case, with_pile=True, periodic=False):
+    """deposit() plus statistics; with_pile=False deposits a tile (no pile facets);
+    periodic=True (a tile only) deposits it in a cell periodic in x and y, and the
+    grains' positions are wrapped into [0, Lx) x [0, Ly)."""
     global _deposit_scene
+    if periodic and (with_pile or _bed(case)[1] != 0.0):
+        raise ValueError("a periodic deposition is a tile from x = 0, without the pile")
     if with_pile:
         check(case)
     wall0 = time.time()
@@ -359,8 +400,15 @@ def _deposit(case, with_pile=True):
             density=float(gr["rho_kg_m3"]), tc=float(gr["contact_time_s"]),
             en=float(gr["restitution"]), et=float(gr["restitution"]),
             frictionAngle=math.atan(float(gr["friction"])), label="bed_grains"))
-        cloud, z_cloud = _cloud(case, n_cloud, 0.0, z_cloud)
-        _walls(case, mat, outlet=True)
+        cloud, z_cloud = _cloud(case, n_cloud, 0.0, z_cloud, periodic)
+        if periodic:
+            # high enough that the falling cloud never meets its image below the floor
+            cell_h = 2.0 * z_cloud + 4.0 * d50
+            O.periodic = True
+            O.cell.setBox(x1, W, cell_h)
+            _floor_facets(x1, W, mat)
+        else:
+            _walls(case, mat, outlet=True)
         if with_pile:
             _pile_facets(case, mat, z_cloud + 2 * d50)
         ids = []
@@ -382,8 +430,14 @@ def _deposit(case, with_pile=True):
         t_sub = t_fall / math.sqrt(sub)
         st_sub = _settle(ids, 0.25 * t_sub, 0.5 + 10 * t_sub, v_sub,
                          "relaxing under the submerged weight")
-        pre = [(O.bodies[b].state.pos[0], O.bodies[b].state.pos[1], O.bodies[b].state.pos[2],
-                O.bodies[b].shape.radius) for b in ids]
+        if periodic:
+            wrapped = lambda b: O.cell.wrap(O.bodies[b].state.pos)   # noqa: E731
+        else:
+            wrapped = lambda b: O.bodies[b].state.pos                # noqa: E731
+        pre = [(*wrapped(b), O.bodies[b].shape.radius) for b in ids]
+        # state.pos is not wrapped: a grain that flew through the cell top is above it
+        if periodic and max(O.bodies[b].state.pos[2] for b in ids) > cell_h:
+            raise BedError(f"a grain left the periodic cell's height {cell_h:g} m")
         low = min(top for _, _, top in surface(case, pre, clear_d50=1.0 if with_pile else -1e9))
         # a column a quarter grain low is the surface's own roughness
         if low < T - 0.25 * d50:
@@ -398,11 +452,16 @@ def _deposit(case, with_pile=True):
             else:
                 keep.append(b)
         ids = keep
+        if periodic:
+            # YADE 2023.02a's periodic collider hangs in its next step after bodies
+            # were erased (the whole tile's trim: its first pass never returned); a
+            # fresh one sorts the bodies left from scratch (the contacts are kept)
+            O.engines = [O.engines[0], _collider()] + O.engines[2:]
         st2 = _settle(ids, 0.25 * t_sub, 0.5 + 10 * t_sub, v_sub,
                       "settling after the trim")
         grains = []
         for b in ids:
-            p = O.bodies[b].state.pos
+            p = wrapped(b)
             grains.append((p[0], p[1], p[2], O.bodies[b].shape.radius))
         steps, sim_t = O.iter, O.time
     finally:
@@ -419,33 +478,70 @@ def _deposit(case, with_pile=True):
              "packing": vol / ((area_box - math.pi * R * R) * T),
              "packing_bulk": vol_bulk / ((area_box - math.pi * R * R) * (b - a)),
              "deposit_wall_s": time.time() - wall0}
+    if periodic:
+        stats["periodic_cell_m"] = [x1, W, cell_h]
     return grains, stats
 
 
-def _tiled(case, tile):
-    """Deposit one tile of tile = [Lx, Ly] without the pile, then repeat it over the
-    bed: drop the copies' grains that stick out of the bed or overlap the pile circle.
-    Each tile was deposited between walls, so neighbouring copies meet without overlap
-    (a wall-flat seam: locally looser packing, every tile)."""
-    check(case)
+def repeat_tile(one, tile, x0, x1, W, pile=None, periodic=True):
+    """The bed [x0, x1] x [0, W] covered by copies of the tile one (grains (x, y, z, r)
+    in [0, Lx) x [0, Ly)), tile = [Lx, Ly], copy (i, j) shifted by (x0 + i Lx, j Ly).
+    Dropped: grains sticking out of the bed, and with pile = (x, y, R) those within
+    r of the pile circle. periodic=False: a tile deposited between walls (no grain
+    sticks out below x = 0 or y = 0 but for its wall contact overlap, kept as it was)."""
     lx, ly = tile
-    T, x0, x1 = _bed(case)
-    W = _width(case)
-    sub = json.loads(json.dumps(case))
-    sub["scene"]["bed_x_range_m"] = [0.0, lx]
-    sub["domain"]["min_m"][1], sub["domain"]["max_m"][1] = 0.0, ly
-    log(f"depositing one {lx:g} x {ly:g} m tile, to repeat over {x1 - x0:g} x {W:g} m")
-    one, stats = _deposit(sub, with_pile=False)
-    R, xp, yp = 0.5 * float(case["pile"]["diameter_m"]), float(case["pile"]["x_m"]), 0.5 * W
     grains = []
     for i in range(math.ceil((x1 - x0) / lx)):
         for j in range(math.ceil(W / ly)):
             for x, y, z, r in one:
                 x, y = x + x0 + i * lx, y + j * ly
-                if x + r > x1 or y + r > W or math.hypot(x - xp, y - yp) < R + r:
+                if x + r > x1 or y + r > W:
+                    continue
+                if periodic and (x - r < x0 or y - r < 0.0):
+                    continue
+                if pile and math.hypot(x - pile[0], y - pile[1]) < pile[2] + r:
                     continue
                 grains.append((x, y, z, r))
-    stats = dict(stats, tile_m=[lx, ly], tile_grains=len(one), grains=len(grains))
+    return grains
+
+
+def _tile_case(case, tile):
+    """The case of one tile: bed [0, Lx] x [0, Ly], the rest as the case's."""
+    sub = json.loads(json.dumps(case))
+    sub["scene"]["bed_x_range_m"] = [0.0, tile[0]]
+    sub["domain"]["min_m"][1], sub["domain"]["max_m"][1] = 0.0, tile[1]
+    return sub
+
+
+def _tiled(case, tile, periodic=True):
+    """Deposit one tile of tile = [Lx, Ly] without the pile, in a cell periodic in x
+    and y, then repeat it over the bed (repeat_tile): a copy's grains continue its
+    neighbour's packing across the seam. periodic=False deposits the tile between
+    walls instead (the first tiled beds: a wall-flat, looser seam every tile; kept
+    to measure the difference, tools/bed_seams.py)."""
+    check(case)
+    lx, ly = tile
+    T, x0, x1 = _bed(case)
+    W = _width(case)
+    log(f"depositing one {lx:g} x {ly:g} m tile ({'periodic' if periodic else 'walls'}), "
+        f"to repeat over {x1 - x0:g} x {W:g} m")
+    one, stats = _deposit(_tile_case(case, tile), with_pile=False, periodic=periodic)
+    t0 = time.time()
+    pile = (*pile_axis(case), 0.5 * float(case["pile"]["diameter_m"]))
+    grains = repeat_tile(one, tile, x0, x1, W, pile, periodic)
+    t_assembly = time.time() - t0
+    log(f"tile: {len(one)} grains in {stats['deposit_wall_s']:.1f} s; bed: {len(grains)} "
+        f"grains assembled in {t_assembly:.2f} s")
+    d50 = float(case["grains"]["diameter_m"])
+    area = (x1 - x0) * W - math.pi * pile[2] ** 2
+    vol = sum(4.0 / 3.0 * math.pi * r ** 3 for *_, r in grains)
+    vol_bulk = sum(_slice_volume(z, r, d50, T - d50) for _, _, z, r in grains)
+    stats = dict(stats, tile_m=[lx, ly], tile_grains=len(one), grains=len(grains),
+                 tile_packing=stats["packing"], tile_packing_bulk=stats["packing_bulk"],
+                 packing=vol / (area * T), packing_bulk=vol_bulk / (area * (T - 2 * d50)),
+                 tiling=TILING if periodic else "walls",
+                 tile_deposit_wall_s=stats["deposit_wall_s"], assembly_wall_s=t_assembly,
+                 deposit_wall_s=stats["deposit_wall_s"] + t_assembly)
     return grains, stats
 
 
@@ -461,6 +557,108 @@ def deposit(case):
 def _deposit_any(case):
     tile = _tile(case)
     return _tiled(case, tile) if tile else _deposit(case)
+
+
+# ---------------------------------------------------------------- seams
+def seam_strips(grains, tile, x_range, W, T, d50, pile=None, strip_d50=1.0, bin_d50=2.0,
+                clear_d50=2.0):
+    """Solid fraction and surface height of a tiled bed in strips across it, the
+    strips straddling the seams against those inside the tiles (numpy; no YADE).
+
+    For each direction ('x': seams at x = x0 + i Lx, strips along y; 'y': seams at
+    y = j Ly, strips along x) the strips are strip_d50 * d50 wide, at offsets
+    u = k * width from the seam (k = 0, 1, ...; u = 0 straddles it); each strip is cut
+    along its length into bins of about bin_d50 * d50, and bins within clear_d50 * d50
+    of the bed's ends or of the pile circle (pile = (x, y, R)) are left out. Per offset,
+    over every copy (u = 0: every seam inside the bed):
+    - phi: volume of the grains (by centre in the kept bins; each sliced exactly by the
+      strip's two faces) over the kept bins' volume, full thickness 0..T;
+    - top: mean over the kept bins of the highest solid point in the bin's column.
+    'interior': the offsets at least 1 d50 from the seam, their mean, standard
+    deviation (the bulk spread), min and max; 'seam': u = 0; 'z_phi', 'z_top':
+    (seam - interior mean) / interior std. 'profile': [(u, phi, top)] of every offset.
+    """
+    import numpy as np
+    g = np.asarray(grains, dtype=float)
+    x0, x1 = x_range
+    w, clear = strip_d50 * d50, clear_d50 * d50
+    out = {}
+    for a, name, (lo_b, hi_b), (o_lo, o_hi) in [(0, "x", (x0, x1), (0.0, W)),
+                                                 (1, "y", (0.0, W), (x0, x1))]:
+        L = tile[a]
+        c, co, z, r = g[:, a], g[:, 1 - a], g[:, 2], g[:, 3]
+        nb = max(1, round((o_hi - o_lo) / (bin_d50 * d50)))
+        edges = np.linspace(o_lo, o_hi, nb + 1)
+        jc = np.clip(np.searchsorted(edges, co, side="right") - 1, 0, nb - 1)
+        ends_ok = (edges[:-1] >= o_lo + clear) & (edges[1:] <= o_hi - clear)
+
+        def strip(lo, hi):
+            """(grain volume, kept volume, tops of the kept bins) of the strip [lo, hi]."""
+            keep = ends_ok.copy()
+            if pile:
+                pa, po = (pile[0], pile[1]) if a == 0 else (pile[1], pile[0])
+                da = max(lo - pa, 0.0, pa - hi)
+                do = np.maximum.reduce([edges[:-1] - po, np.zeros(nb), po - edges[1:]])
+                keep &= np.hypot(da, do) >= pile[2] + clear
+            sel = (c + r > lo) & (c - r < hi)
+            cs, cos, zs, rs, js = c[sel], co[sel], z[sel], r[sel], jc[sel]
+            t_hi = np.clip(hi - cs, -rs, rs)
+            t_lo = np.clip(lo - cs, -rs, rs)
+            f = lambda t: np.pi * (rs * rs * t - t ** 3 / 3.0)   # noqa: E731
+            vol = (f(t_hi) - f(t_lo))[keep[js]].sum()
+            tops = np.zeros(nb)
+            da = np.maximum.reduce([lo - cs, np.zeros(len(cs)), cs - hi])
+            for shift in (-1, 0, 1):
+                jj = js + shift
+                ok = (jj >= 0) & (jj < nb)
+                jj = np.where(ok, jj, 0)
+                do = np.maximum.reduce([edges[jj] - cos, np.zeros(len(cs)), cos - edges[jj + 1]])
+                h2 = rs * rs - da * da - do * do
+                ok &= h2 > 0
+                np.maximum.at(tops, jj[ok], zs[ok] + np.sqrt(h2[ok]))
+            kept_vol = (hi - lo) * np.diff(edges)[keep].sum() * T
+            return vol, kept_vol, tops[keep]
+
+        n_copies = round((hi_b - lo_b) / L)
+        rows = []
+        for k in range(max(1, round(L / w))):
+            u = k * w
+            dist = min(u, L - u)
+            if 0 < dist < 0.5 * w + d50:
+                continue                      # neither the seam nor clear of it
+            vol = kept = 0.0
+            tops = []
+            for i in range(n_copies + 1):
+                s_c = lo_b + i * L + u
+                lo, hi = s_c - 0.5 * w, s_c + 0.5 * w
+                if u == 0 and not 0 < i < n_copies:
+                    continue                  # the bed's ends are not seams
+                if lo < lo_b + clear or hi > hi_b - clear:
+                    continue
+                v, kv, t = strip(lo, hi)
+                vol, kept = vol + v, kept + kv
+                tops.extend(t.tolist())
+            if kept > 0:
+                rows.append((u, vol / kept, float(np.mean(tops))))
+        seam = [row for row in rows if row[0] == 0]
+        inner = np.array([row[1:] for row in rows if row[0] != 0])
+        st = {"seam": {"phi": seam[0][1], "top": seam[0][2]} if seam else None,
+              "interior": {"n": len(inner),
+                           "phi_mean": float(inner[:, 0].mean()),
+                           "phi_std": float(inner[:, 0].std(ddof=1)),
+                           "phi_min": float(inner[:, 0].min()),
+                           "phi_max": float(inner[:, 0].max()),
+                           "top_mean": float(inner[:, 1].mean()),
+                           "top_std": float(inner[:, 1].std(ddof=1)),
+                           "top_min": float(inner[:, 1].min()),
+                           "top_max": float(inner[:, 1].max())},
+              "profile": rows}
+        if seam:
+            i_ = st["interior"]
+            st["z_phi"] = (st["seam"]["phi"] - i_["phi_mean"]) / i_["phi_std"]
+            st["z_top"] = (st["seam"]["top"] - i_["top_mean"]) / i_["top_std"]
+        out[name] = st
+    return out
 
 
 # ---------------------------------------------------------------- cache

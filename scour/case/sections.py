@@ -170,7 +170,8 @@ class Scene(Section):
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "
                               "the bed, cutting the pile out, instead of depositing the whole "
                               "bed ([0, 0]: whole bed). For beds too large to deposit here; "
-                              "the seams are wall-flat planes every tile")
+                              "the tile is deposited periodic in x and y, so its copies join "
+                              "without a seam")
     spinup_time_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
                               doc="sand_bed: coupled time with the grains held fixed, so the "
                                   "current develops over the bed before it can move grains "

@@ -5,6 +5,8 @@ A 60 x 40 mm bed of 1.5 mm grains, 6 mm thick, around a 20 mm pile: about 3,300
 grains (5,800 deposited, then trimmed), deposition about 10 s (7 s CPU).
 The grains are soft (contact time 1 ms) to keep the DEM step large; their contact
 overlap is about 2 % of a radius, hence the tolerance on the pile clearance.
+The seam tests tile a 60 x 60 mm bed with one periodic 20 x 20 mm tile (655 grains,
+about 2-5 s) and, for contrast, the same tile deposited between walls.
 """
 import copy
 import json
@@ -229,11 +231,20 @@ if os.environ.get("SAND_BED_SLEEP"):
         "flow_woke_others": sorted(asleep_before - set(fr.asleep) - {target})[:20],
         "woke_by_flow": fr.woke_by_flow - by_flow_before})
 
+if os.environ.get("SAND_BED_WALL_TILES"):
+    # the same tile deposited between walls (the first tiled beds), for contrast
+    t0 = time.time()
+    walls, _ = sand_bed._tiled(case, sand_bed._tile(case), periodic=False)
+    out["wall_tiles"] = os.path.join(os.environ["SAND_BED_CACHE"], "wall-tiles.csv")
+    open(out["wall_tiles"], "w").write(sand_bed._csv_text(walls))
+    out["wall_tiles_s"] = time.time() - t0
+
 print("RESULT " + json.dumps(out), flush=True)
 '''
 
 
-def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False):
+def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False,
+          wall_tiles=False):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
     from scour.launch.environment import yadeimport_link as _yadeimport_link
@@ -249,6 +260,8 @@ def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False)
         env["SAND_BED_WAKE"] = ",".join(str(v) for v in wake)
     if sleep:
         env["SAND_BED_SLEEP"] = "1"
+    if wall_tiles:
+        env["SAND_BED_WALL_TILES"] = "1"
     r = subprocess.run([YADE_PYTHON, "-u", str(tmp_path / "driver.py")], env=env,
                        capture_output=True, text=True, timeout=timeout, cwd=tmp_path)
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")]
@@ -408,6 +421,75 @@ def test_a_tiled_bed_has_the_whole_beds_grains_and_no_overlaps(bed, tmp_path):
     d50, T = CASE["grains"]["diameter_m"], CASE["scene"]["bed_thickness_m"]
     tops = [t for _, _, t in sand_bed.surface(CASE, g.tolist(), cell_d50=2.0, clear_d50=1.0)]
     assert all(abs(t - T) <= d50 for t in tops)
+
+
+# A bed of 3 x 3 periodic 20 x 20 mm tiles (655 grains each; about 5,000 in the bed)
+# with a small pile inside the middle column's last tile, clear of the seams: the seam
+# strips see no pile.
+SEAM_CASE = copy.deepcopy(CASE)
+SEAM_CASE["domain"]["max_m"][1] = 0.06
+SEAM_CASE["scene"].update(bed_x_range_m=[0.0, 0.06], bed_tile_m=[0.02, 0.02])
+SEAM_CASE["pile"].update(diameter_m=0.006, x_m=0.05)
+
+
+@pytest.fixture(scope="module")
+def seam_beds(tmp_path_factory):
+    """The periodic tiled bed (load_or_deposit) and the same tile deposited between
+    walls and repeated (the first tiled beds), for contrast."""
+    tmp = tmp_path_factory.mktemp("seams")
+    out = _yade(tmp, SEAM_CASE, tmp / "cache", wall_tiles=True)
+    print(f"periodic tile + assembly {out['info']['deposit_wall_s']:.1f} s, "
+          f"tile between walls + assembly {out['wall_tiles_s']:.1f} s")
+    return {"periodic": sand_bed._read_csv(out["info"]["path"]),
+            "walls": sand_bed._read_csv(out["wall_tiles"])}
+
+
+def _seams(grains):
+    s, d50 = SEAM_CASE["scene"], SEAM_CASE["grains"]["diameter_m"]
+    pile = (SEAM_CASE["pile"]["x_m"], 0.03, 0.5 * SEAM_CASE["pile"]["diameter_m"])
+    return sand_bed.seam_strips(grains, s["bed_tile_m"], s["bed_x_range_m"], 0.06,
+                                s["bed_thickness_m"], d50, pile)
+
+
+def _show(name, st):
+    for k, v in st.items():
+        i = v["interior"]
+        print(f"{name} {k}-seams: phi {v['seam']['phi']:.3f} against {i['phi_mean']:.3f} "
+              f"+- {i['phi_std']:.3f} (z {v['z_phi']:+.2f}), top {v['seam']['top'] * 1e3:.3f} "
+              f"against {i['top_mean'] * 1e3:.3f} +- {i['top_std'] * 1e3:.3f} mm "
+              f"(z {v['z_top']:+.2f}), {i['n']} interior strips")
+
+
+def test_periodic_tiles_have_no_visible_seams(seam_beds):
+    """Solid fraction and surface height of the 1 d50 strips straddling the seams are
+    within the spread of the strips inside the tiles (|z| < 3 standard deviations);
+    the same measure finds the seams of tiles deposited between walls."""
+    st = _seams(seam_beds["periodic"])
+    _show("periodic", st)
+    walls = _seams(seam_beds["walls"])
+    _show("walls", walls)
+    for k in "xy":
+        assert st[k]["interior"]["n"] >= 8
+        assert abs(st[k]["z_phi"]) < 3 and abs(st[k]["z_top"]) < 3, k
+        # the measure can fail: a wall-flat seam is far looser than the bulk
+        assert walls[k]["z_phi"] < -3, k
+
+
+def test_periodic_tiles_do_not_overlap_across_seams(seam_beds):
+    """No two grains on either side of a seam overlap by more than the contact overlap
+    of these soft grains, and grains do touch across every seam (no gap)."""
+    import numpy as np
+    g = np.array(seam_beds["periodic"])
+    reach = 2 * g[:, 3].max()
+    for axis, s in [(0, 0.02), (0, 0.04), (1, 0.02), (1, 0.04)]:
+        a = g[(g[:, axis] < s) & (g[:, axis] > s - reach)]
+        b = g[(g[:, axis] >= s) & (g[:, axis] < s + reach)]
+        d = np.sqrt(((a[:, None, :3] - b[None, :, :3]) ** 2).sum(-1))
+        ov = (a[:, None, 3] + b[None, :, 3] - d) / np.minimum(a[:, None, 3], b[None, :, 3])
+        print(f"seam {'xy'[axis]} = {s}: largest overlap {ov.max():.4f} r, "
+              f"{(ov > 0).sum()} pairs in contact")
+        assert ov.max() < 0.05
+        assert (ov > 0).sum() > 20
 
 
 def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
