@@ -268,7 +268,8 @@ def snapshot():
     write_json(os.path.join(OUT, "grain_balance.json"), c)
     try:   # the bed surface of this snapshot, for users watching the run
         from postproc import bed as bed_mod
-        bed_mod.export_bed(os.environ["SCOUR_RUN_DIR"], formats="csv", times="last")
+        bed_mod.export_bed(os.environ["SCOUR_RUN_DIR"], formats="csv", times="last",
+                           history=False)    # the whole history at the end
     except Exception as e:  # post-processing must not stop the run
         log(f"WARNING bed export at t = {t:.5g} s failed: {e}")
 

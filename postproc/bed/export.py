@@ -190,12 +190,15 @@ def _pvd(path: Path, entries) -> None:
 
 
 def export_bed(run_dir, formats=FORMATS, out_dir=None, times: str = "last",
-               **options) -> dict:
+               history: bool = True, **options) -> dict:
     """Write the bed files (module docstring) under RUN/bed/ (or out_dir).
 
     formats: any of 'csv', 'vtk', 'png' (a list or 'csv,vtk,png'); times: 'last' (the
     field files of the last snapshot) or 'all' (of every snapshot); metrics_bed.json is
-    always written. Returns {'out_dir', 'times', 'files', 'metrics'}.
+    always written; history: the scour history over every snapshot too (a running
+    run's per-snapshot export leaves it to the end: it reads every snapshot, 41 s a
+    write at the 20th snapshot of the paper's 390,729-grain bed).
+    Returns {'out_dir', 'times', 'files', 'metrics'}.
     """
     if isinstance(formats, str):
         formats = [f.strip() for f in formats.split(",") if f.strip()]
@@ -234,11 +237,11 @@ def export_bed(run_dir, formats=FORMATS, out_dir=None, times: str = "last",
     if len(series) > 1:
         _pvd(out / "bed.pvd", series)
         files.append("bed.pvd")
-    rows = scour_history(bed)
-    if "csv" in formats:
+    rows = scour_history(bed) if history else None
+    if rows is not None and "csv" in formats:
         write_history_csv(out / "scour_history.csv", rows)
         files.append("scour_history.csv")
-    if "png" in formats:
+    if rows is not None and "png" in formats:
         figure_history(out / "scour_history.png", rows)
         files.append("scour_history.png")
     metrics = metrics_bed(bed)

@@ -57,10 +57,19 @@ void Foam::yade::idleWait::begin()
 
 void Foam::yade::idleWait::end()
 {
-    const double wait = std::chrono::duration<double>
+    double wait = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - start_
     ).count();
+    // YADE was there before the sleep ended (the Bcast returned at once): the
+    // wait measured is the sleep, not YADE's time, which is shorter by an unknown
+    // amount. Recording the sleep kept the estimate up for exchanges on end (on
+    // the paper case after a slow check: 6.5, 5.9, 5.3 ... s slept while YADE
+    // needed 3 s), so half of it is recorded instead
+    if (slept_ > 0 && wait - slept_ < lateMargin)
+    {
+        wait = 0.5*slept_;
+    }
     waits_[nWaits_ % nHistory] = wait;
     ++nWaits_;
 }

@@ -54,6 +54,9 @@ public:
     //- Waits remembered for the estimate
     static constexpr int nHistory = 3;
 
+    //- A Bcast returning within this of the sleep's end found YADE waiting, s
+    static constexpr double lateMargin = 1e-3;
+
 
 private:
 
