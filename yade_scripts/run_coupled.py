@@ -203,7 +203,6 @@ def release():
     hold_contacts(False)
     if state.get("freezer") is not None:
         state["freezer"].paused = False
-        next(e for e in O.engines if e.label == "newton").dead = False
     for b in state.pop("held", []):
         body = O.bodies[b]
         if body is not None:
@@ -236,11 +235,12 @@ def start_freezing():
                                         asleep_ids=resumed.get("asleep"))
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     state["freezer"].paused = bool(state.get("held"))
-    if state["freezer"].paused:
-        # nothing moves while held: the integrator's pass over every body is
-        # skipped too (0.08 s a step on the paper's bed); off here only, so the
-        # runs without a freezer stay bit for bit what they were
-        next(e for e in O.engines if e.label == "newton").dead = True
+    # The integrator stays on while the spin-up holds the bed, although nothing
+    # moves: switched off (to save its pass over every body), the bed changed at the
+    # release (measured on scour-paper-tiny: the bed change within the sleep radius
+    # doubled, 0.12 -> 0.24 mm rms, the deposition 0.30 -> 0.60 mm; on the paper bed
+    # a 0.5 mm heave after the release). Likely cause, not proven: the forces
+    # FoamCoupling adds every step are only synced by the integrator
     every = N * freezing.WAKE_EVERY_EXCHANGES
     if state["freezer"].wake_force > 0:
         # the sleepers' contact forces just ahead of the fluid's, on the same
