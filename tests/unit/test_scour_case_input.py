@@ -69,3 +69,12 @@ def test_floating_grains_refused_before_launch():
     with pytest.raises(case_mod.CaseError) as e:
         case_mod.load(ROOT / "cases" / "scour-demo", ["grains.rho_kg_m3=900"])
     assert "grains.rho_kg_m3" in str(e.value) and "fluid.rho_kg_m3" in str(e.value)
+
+
+def test_sleep_at_release_needs_sleep_rules():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_at_release=true"])
+    assert "scene.sleep_at_release" in str(e.value) and "sleep_move_d50" in str(e.value)
+    c = case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_at_release=true",
+                                                      "scene.sleep_move_d50=0.01"])
+    assert c.scene.sleep_at_release is True
