@@ -23,7 +23,7 @@ import numpy as np
 
 from .bed import BedRun
 from .bed.measures import profiles
-from .pile_flow import write_table
+from .pile_flow import latest_reader, sample_points, write_table
 
 HEIGHTS_M = (0.003, 0.020)        # the paper's Fig. 8 levels above the floor
 STRIP_OVER_D = (0.5, 0.25)        # Fig. 9: strip length behind the pile, half width
@@ -58,17 +58,7 @@ def strip_change(bed: BedRun) -> dict:
 
 def ux_lines(run_dir: Path, case) -> dict:
     """U_x on the Fig. 8 lines at the newest fluid time: {name: {'s_m', 'Ux_m_s'}}, time."""
-    import pyvista as pv
-    fluid = Path(run_dir) / "fluid"
-    marker = fluid / "fluid.foam"
-    if not marker.exists():
-        marker.write_text("")
-    reader = pv.POpenFOAMReader(str(marker))
-    if any(fluid.glob("processor[0-9]*")) and not _has_times(fluid):
-        reader.case_type = "decomposed"
-    reader.disable_all_patch_arrays()
-    reader.enable_patch_array("internalMesh")
-    reader.set_active_time_value(reader.time_values[-1])
+    reader = latest_reader(Path(run_dir) / "fluid")
     mesh = reader.read()["internalMesh"]
     L, W, _ = case.domain.max_m
     D, xa, ya = case.pile.diameter_m, case.pile.x_m, 0.5 * W
@@ -82,23 +72,10 @@ def ux_lines(run_dir: Path, case) -> dict:
                                 [xs, np.full_like(xs, ya), np.full_like(xs, z)]), xs),
                              (f"beside_{tag}", np.column_stack(
                                 [np.full_like(ys, xa), ys, np.full_like(ys, z)]), ys)):
-            probe = pv.PolyData(pts).sample(mesh, pass_cell_data=False)
-            u = np.array(probe.point_data["U"], float)[:, 0]
-            ok = np.asarray(probe.point_data["vtkValidPointMask"]).astype(bool)
-            inside = np.hypot(pts[:, 0] - xa, pts[:, 1] - ya) < 0.5 * D
-            u[~ok | inside] = np.nan
+            u = sample_points(mesh, pts, "U")[:, 0]
+            u[np.hypot(pts[:, 0] - xa, pts[:, 1] - ya) < 0.5 * D] = np.nan
             out[name] = {"s_m": s, "Ux_m_s": u}
     return out, float(reader.active_time_value)
-
-
-def _has_times(fluid: Path) -> bool:
-    for p in fluid.iterdir():
-        try:
-            if float(p.name) > 0 and (p / "U").exists():
-                return True
-        except ValueError:
-            continue
-    return False
 
 
 def write_all(run_dir, out_dir=None) -> list:

@@ -369,14 +369,11 @@ def _times(base: Path) -> list:
     return sorted(out)
 
 
-def read_state(fluid_dir, layout: str | None = None) -> FoamState:
-    """Internal mesh and bed patch at the latest write time of the fluid case.
-
-    Reconstructed time directories are read if they reach the latest time; otherwise
-    the processor* directories (pyvista's POpenFOAMReader, case_type 'decomposed',
-    serially: all processors appended); layout = 'reconstructed' | 'decomposed' forces
-    one. A ``fluid.foam`` marker is created if missing
-    (what ParaView opens; postproc/export.py writes the same)."""
+def latest_reader(fluid_dir, layout: str | None = None, patches=()):
+    """A pyvista OpenFOAM reader of the fluid case at its latest write time, with the
+    internal mesh and `patches` enabled: reconstructed time directories if they reach
+    the latest time, else the processor* ones (layout forces one). A ``fluid.foam``
+    marker is created if missing."""
     import pyvista as pv
     fluid_dir = Path(fluid_dir)
     t_rec = _times(fluid_dir)
@@ -399,9 +396,23 @@ def read_state(fluid_dir, layout: str | None = None) -> FoamState:
     reader.case_type = "decomposed" if decomposed else "reconstructed"
     reader.disable_all_patch_arrays()
     reader.enable_patch_array("internalMesh")
-    reader.enable_patch_array("patch/bed")
+    for patch in patches:
+        reader.enable_patch_array(patch)
     t = (t_dec if decomposed else t_rec)[-1]
     reader.set_active_time_value(min(reader.time_values, key=lambda v: abs(v - t)))
+    return reader
+
+
+def read_state(fluid_dir, layout: str | None = None) -> FoamState:
+    """Internal mesh and bed patch at the latest write time of the fluid case.
+
+    Reconstructed time directories are read if they reach the latest time; otherwise
+    the processor* directories (pyvista's POpenFOAMReader, case_type 'decomposed',
+    serially: all processors appended); layout = 'reconstructed' | 'decomposed' forces
+    one. A ``fluid.foam`` marker is created if missing
+    (what ParaView opens; postproc/export.py writes the same)."""
+    fluid_dir = Path(fluid_dir)
+    reader = latest_reader(fluid_dir, layout, patches=("patch/bed",))
     data = reader.read()
     mesh = data["internalMesh"]
     bed = data["boundary"]["bed"]

@@ -38,14 +38,15 @@ DEFAULT_STRETCH_S = 0.01
 LIGGGHTS_PARTICLE_STEPS_PER_S_PER_CORE = 4.1e6
 
 
-def paper_case(overrides=(), stretch_s=DEFAULT_STRETCH_S) -> case_mod.Case:
+def stretch_case(name: str, overrides=(), stretch_s=DEFAULT_STRETCH_S) -> case_mod.Case:
+    """Case `name` with its overrides, ending stretch_s after its spin-up."""
     from scour.core.paths import resolve_case
     if not stretch_s > 0:
         raise case_mod.CaseError(f"--stretch {stretch_s:g} s: the measured stretch must be "
                                  f"> 0 s (at least 0.01 s is representative)")
-    c = case_mod.load(resolve_case(CASE), list(overrides))
+    c = case_mod.load(resolve_case(name), list(overrides))
     end = c.scene.spinup_time_s + stretch_s
-    return case_mod.load(resolve_case(CASE), list(overrides) + [f"run.end_time_s={end!r}"])
+    return case_mod.load(resolve_case(name), list(overrides) + [f"run.end_time_s={end!r}"])
 
 
 def _peak_fluid_kib(run_dir: Path):
@@ -141,7 +142,7 @@ def command(args) -> int:
     stretch = args.stretch if args.stretch is not None else DEFAULT_STRETCH_S
     if getattr(args, "fluid_ranks", None):
         over.append(f"run.fluid_ranks={args.fluid_ranks}")
-    c = paper_case(over, stretch)
+    c = stretch_case(CASE, over, stretch)
     out = Path(args.out or "runs/bench-paper")
     run_dir = out / "run"
     if not (args.reuse and (run_dir / "yade" / "timing.json").exists()):
@@ -192,15 +193,12 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
     """scour-paper-tiny with the skips and without, on two bed seeds: the bed change and
     the scour metrics of each pair against the seed-to-seed spread of the full runs."""
     from scour.core import files
-    from scour.core.paths import resolve_case
     from scour.launch import prepare, run
     rows = []
     for seed in ACCURACY_SEEDS:
         for label, extra in (("skips", []), ("full", NO_SKIPS)):
-            over = list(overrides) + extra + [f"scene.seed={seed}"]
-            c = case_mod.load(resolve_case(ACCURACY_CASE), over)
-            over.append(f"run.end_time_s={c.scene.spinup_time_s + stretch_s!r}")
-            c = case_mod.load(resolve_case(ACCURACY_CASE), over)
+            c = stretch_case(ACCURACY_CASE, list(overrides) + extra + [f"scene.seed={seed}"],
+                             stretch_s)
             run_dir = out / f"seed{seed}-{label}"
             if not (reuse and (run_dir / "metrics.json").exists()):
                 run_dir = prepare.check_out(run_dir)
@@ -211,8 +209,8 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
             row = {"seed": seed, "setting": label, "wall_s": m["wall_s"],
                    "grains": m["grains_initial"]}
             row.update({k: m["bed"][k] for k in ACCURACY_METRICS[:3]})
-            row.update(_change_inside_outside(
-                run_dir, case_mod.load(resolve_case(ACCURACY_CASE)).scene.sleep_exclusion_radius_m))
+            # the radius of the skipped runs (the full runs set no sleeping, not another radius)
+            row.update(_change_inside_outside(run_dir, c.scene.sleep_exclusion_radius_m))
             rows.append(row)
     get = {(r["seed"], r["setting"]): r for r in rows}
     verdict = {}
