@@ -174,7 +174,10 @@ def main(argv=None) -> int:
                                                   "(scour: every run's end, default 2.5)")
     b.add_argument("--only", help="scour: settings to run again, comma-separated")
     b.add_argument("--accuracy", action="store_true",
-                   help="paper: the skips against full runs on scour-paper-tiny, two seeds")
+                   help="paper: the skips against full runs on scour-paper-tiny, --seeds seeds")
+    b.add_argument("--seeds", type=int, default=4,
+                   help="paper --accuracy: bed seeds 1..N, each with and without the skips "
+                        "(default 4; at least 2: the spread is the full runs' range)")
     b.add_argument("--stretch", type=float,
                    help="paper: simulated seconds measured after the spin-up (default 0.01)")
     b.add_argument("--fluid-ranks", type=int, help="exchange: OpenFOAM ranks K")

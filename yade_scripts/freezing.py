@@ -112,9 +112,14 @@ class Freezer:
         self.fluid_force0 = {}    # sleeper id -> hydrodynamic force at its first check
         # static grains (spheres with the static bit) are asleep if the checkpoint
         # lists them so; the others are frozen
-        grains = [b for b in O.bodies
-                  if b is not None and b.shape.__class__.__name__ == "Sphere"]
+        spheres = [b for b in O.bodies
+                   if b is not None and b.shape.__class__.__name__ == "Sphere"]
         named = set(asleep_ids or ())
+        # the fixed base (scene.fixed_base_m) is neither frozen nor asleep: static for
+        # good; only its bound is managed like theirs (none far from motion)
+        fixed = [b for b in spheres if b.id not in named and sand_bed.is_fixed_base(case, b)]
+        fixed_ids = {b.id for b in fixed}
+        grains = [b for b in spheres if b.id not in fixed_ids]
         static = [b for b in grains if b.groupMask & sand_bed.STATIC_MASK]
         self.asleep = set()
         # sleepers by 3-D cell (waking by motion looks up the cells next to motion)
@@ -150,7 +155,9 @@ class Freezer:
             self._add_block_static(O.bodies[i])
         for i in self.asleep:
             self._add_block_static(O.bodies[i])
-        self._unbounded = {b.id for b in static if not b.bounded}
+        for b in fixed:
+            self._add_block_static(b)
+        self._unbounded = {b.id for b in static + fixed if not b.bounded}
         self._frozen_columns = None   # column -> [(top z, id)], highest first
         self.last_pos = {}        # moving grain id -> position at the last check
         self.quiet = set()        # moving grains quiet at the last check

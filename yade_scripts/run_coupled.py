@@ -149,7 +149,8 @@ def checkpoint():
     write_json(os.path.join(d, f"{name}.json"), {
         "t_s": t, "iter": O.iter, "iter0": state["iter0"], "t_coupling": state["t_coupling"],
         "ids": list(fcp.getIdList()), "held": state.get("held", []),
-        "release_iter": state.get("release_iter"), "initial": b.initial,
+        "release_iter": state.get("release_iter"), "sleep_iter": state.get("sleep_iter"),
+        "initial": b.initial,
         "removed": b.removed, "lost": b.lost, "lost_ids": b.lost_ids,
         "asleep": sorted(state["freezer"].asleep) if state.get("freezer") else []})
     # keep the two newest checkpoints
@@ -218,6 +219,25 @@ def release():
                            "grains": state["bed"].in_bed() if state.get("bed") else None,
                            "engines": yade_timing.engines()}
     if CASE["scene"].get("sleep_at_release") and state.get("freezer") is not None:
+        delay = float(CASE["scene"].get("sleep_delay_s", 0.0))
+        if delay > 0:
+            schedule_sleep(O.iter + N * int(math.ceil(delay / C["dt_fluid_s"])))
+        else:
+            state["freezer"].fall_asleep_at_release()
+
+
+def schedule_sleep(at_iter):
+    """scene.sleep_delay_s: the bed falls asleep on exchange iteration at_iter."""
+    from yadeimport import PyRunner
+    state["sleep_iter"] = at_iter
+    O.engines = O.engines + [PyRunner(command="sleep_bed()", firstIterRun=at_iter,
+                                      iterPeriod=10 ** 9, label="sleep_bed")]
+    log(f"sleeping: the bed falls asleep at iteration {at_iter} "
+        f"({CASE['scene']['sleep_delay_s']:g} s after the release)")
+
+
+def sleep_bed():
+    if state.pop("sleep_iter", None) is not None:
         state["freezer"].fall_asleep_at_release()
 
 
@@ -326,7 +346,7 @@ def main():
                                           initRun=True, label="snapshot")]
         spin = CASE["scene"]["spinup_time_s"]
         if resumed is not None:
-            if resumed.get("held") and resumed["release_iter"] > O.iter:
+            if resumed.get("held") and resumed["release_iter"] >= O.iter:
                 state["held"], state["release_iter"] = resumed["held"], resumed["release_iter"]
                 hold_contacts(True)
                 O.engines = O.engines + [PyRunner(command="release()",
@@ -347,6 +367,11 @@ def main():
             log(f"spin-up: {len(held)} grains held fixed for {spin:g} s (to iteration {at})")
         if CASE["scene"]["frozen_depth_m"] > 0 or CASE["scene"].get("sleep_move_d50", 0) > 0:
             start_freezing()
+            if resumed is not None and (resumed.get("sleep_iter") or -1) >= O.iter:
+                schedule_sleep(resumed["sleep_iter"])
+        elif CASE["scene"].get("fixed_base_m", 0.0) > 0:
+            import sand_bed     # no contacts among the fixed base's grains
+            sand_bed.exclude_frozen_pairs(next(e for e in O.engines if e.label == "collider"))
     state["t_coupling"] = resumed["t_coupling"] if resumed else O.time
     state["iter0"] = resumed["iter0"] if resumed else O.iter
     every_write = max(1, int(round(CASE["run"]["write_interval_s"] / C["dt_fluid_s"])))

@@ -716,6 +716,9 @@ def load_or_deposit(case, cache_dir):
 def add_bed(case, mat, grains):
     """Add the bed's grains to the current scene; (coupled_ids, frozen_ids).
 
+    A grain whose centre is below scene.fixed_base_m is fixed: dynamic = False, group
+    mask 1 | STATIC_MASK, coupled, never woken (a freezer tells it from a frozen grain
+    by its height: is_fixed_base).
     A grain whose top z + r is more than scene.frozen_depth_m below the bed top
     scene.bed_thickness_m, and not within scene.frozen_exclusion_radius_m of the
     pile axis, is frozen: dynamic = False, group mask 1 | STATIC_MASK
@@ -731,16 +734,31 @@ def add_bed(case, mat, grains):
     # scour hole's slopes fail deeper than the freezing depth
     r_ex = float(case["scene"].get("frozen_exclusion_radius_m", 0.0))
     axis = pile_axis(case)
+    # the fixed base: on the smooth floor a thin bed slides as a sheet under the
+    # pile's pressure gradient (scour-paper-tiny, no freezing: the bottom layer moved
+    # 0.6-0.8 mm in 0.03 s); the sand under a real bed does not
+    z_base = float(case["scene"].get("fixed_base_m", 0.0))
     coupled, frozen = [], []
     for x, y, z, r in grains:
         b = sphere((x, y, z), r, material=mat)
-        if z + r < z_freeze and off_pile_axis(axis, x, y, r_ex):
+        if z < z_base:
+            b.dynamic = False
+            b.groupMask = 1 | STATIC_MASK
+            coupled.append(O.bodies.append(b))
+        elif z + r < z_freeze and off_pile_axis(axis, x, y, r_ex):
             b.dynamic = False
             b.groupMask = 1 | STATIC_MASK
             frozen.append(O.bodies.append(b))
         else:
             coupled.append(O.bodies.append(b))
     return coupled, frozen
+
+
+def is_fixed_base(case, b):
+    """b is a grain of the fixed base (scene.fixed_base_m): static, centre below the
+    base. No frozen grain is that low (add_bed fixes those first); a sleeper can be,
+    so a freezer asks this of the static grains that are not asleep."""
+    return not b.dynamic and b.state.pos[2] < float(case["scene"].get("fixed_base_m", 0.0))
 
 
 def exclude_frozen_pairs(collider):

@@ -103,7 +103,9 @@ def build_sand_bed(case, log):
     sand_bed.add_pile(case, mat)
     add_outlet_sill(case, mat)
     coupled, frozen = sand_bed.add_bed(case, mat, grains)
+    fixed = sum(1 for i in coupled if sand_bed.is_fixed_base(case, O.bodies[i]))
     log(f"sand bed: {len(coupled) + len(frozen)} grains, {len(frozen)} of them frozen "
-        f"(more than {case['scene']['frozen_depth_m']:g} m under the surface)")
+        f"(more than {case['scene']['frozen_depth_m']:g} m under the surface), {fixed} "
+        f"fixed (the base, centres below {case['scene'].get('fixed_base_m', 0.0):g} m)")
     # frozen grains stay coupled: the fluid sees the deep bed (yade_scripts/freezing.py)
     return coupled + frozen

@@ -131,9 +131,12 @@ def command(args) -> int:
     from scour.launch import prepare, run
     over = list(getattr(args, "set", None) or [])
     if getattr(args, "accuracy", False):
+        if not 2 <= args.seeds <= ACCURACY_SEEDS_MAX:
+            raise case_mod.CaseError(f"--seeds = {args.seeds}: allowed range [2, {ACCURACY_SEEDS_MAX}] "
+                            f"(the spread needs two full runs at least)")
         out = Path(args.out or "runs/bench-paper-accuracy")
         a = accuracy(out, over, args.stretch if args.stretch is not None else 0.03,
-                     reuse=args.reuse)
+                     reuse=args.reuse, seeds=tuple(range(1, args.seeds + 1)))
         write_json(out / "accuracy.json", a)
         write_text(out / "accuracy.md", accuracy_table(a) + "\n")
         print(accuracy_table(a))
@@ -161,8 +164,10 @@ def command(args) -> int:
 
 # ---------------------------------------------------------------- accuracy of the skips
 ACCURACY_CASE = "scour-paper-tiny"
-ACCURACY_SEEDS = (1, 2)
-NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false"]
+ACCURACY_SEEDS = (1, 2, 3, 4)
+ACCURACY_SEEDS_MAX = 20
+NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false",
+            "scene.sleep_delay_s=0"]
 # the bed's metrics (metrics.json, the whole bed within 3 D of the pile), then the same
 # change within the sleep exclusion radius (where every grain above the frozen layer
 # moves in both runs) and outside it (where the skips put the bed to sleep)
@@ -189,13 +194,15 @@ def _change_inside_outside(run_dir: Path, radius_m: float) -> dict:
     return out
 
 
-def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
-    """scour-paper-tiny with the skips and without, on two bed seeds: the bed change and
-    the scour metrics of each pair against the seed-to-seed spread of the full runs."""
+def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
+             seeds=ACCURACY_SEEDS) -> dict:
+    """scour-paper-tiny with the skips and without, on bed seeds 1..n: the bed change and
+    the scour metrics of each pair against the seed-to-seed spread of the full runs
+    (their range: max - min over the seeds)."""
     from scour.core import files
     from scour.launch import prepare, run
     rows = []
-    for seed in ACCURACY_SEEDS:
+    for seed in seeds:
         for label, extra in (("skips", []), ("full", NO_SKIPS)):
             c = stretch_case(ACCURACY_CASE, list(overrides) + extra + [f"scene.seed={seed}"],
                              stretch_s)
@@ -215,12 +222,14 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False) -> dict:
     get = {(r["seed"], r["setting"]): r for r in rows}
     verdict = {}
     for k in ACCURACY_METRICS:
-        spread = abs(get[(1, "full")][k] - get[(2, "full")][k])
-        diffs = [abs(get[(s, "skips")][k] - get[(s, "full")][k]) for s in ACCURACY_SEEDS]
+        full = [get[(s, "full")][k] for s in seeds]
+        spread = max(full) - min(full)
+        diffs = [abs(get[(s, "skips")][k] - get[(s, "full")][k]) for s in seeds]
         verdict[k] = {"seed_spread": spread, "skips_minus_full": diffs,
                       "within_spread": all(d <= spread for d in diffs)}
-    speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in ACCURACY_SEEDS]
-    return {"case": ACCURACY_CASE, "stretch_s": stretch_s, "rows": rows, "verdict": verdict,
+    speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in seeds]
+    return {"case": ACCURACY_CASE, "stretch_s": stretch_s, "seeds": list(seeds),
+            "rows": rows, "verdict": verdict,
             "speedup": speed}
 
 

@@ -40,6 +40,10 @@ def check(case) -> None:
                         f"{case.scene.frozen_exclusion_radius_m:g} m keeps grains near the "
                         f"pile from freezing, but scene.frozen_depth_m = 0 freezes none: "
                         f"set scene.frozen_depth_m or frozen_exclusion_radius_m = 0")
+    if case.scene.sleep_delay_s > 0 and not case.scene.sleep_at_release:
+        raise CaseError(f"scene.sleep_delay_s = {case.scene.sleep_delay_s:g} s delays the "
+                        f"bed's sleep at the release, but scene.sleep_at_release = false: set "
+                        f"sleep_at_release = true or sleep_delay_s = 0")
     if case.scene.sleep_at_release and case.scene.sleep_move_d50 <= 0:
         raise CaseError("scene.sleep_at_release = true puts the bed to sleep at the release, "
                         "but scene.sleep_move_d50 = 0 has no sleep rules to wake it by: set "
@@ -118,6 +122,11 @@ def check_sand_bed(case) -> None:
     if not s.frozen_depth_m < s.bed_thickness_m and s.frozen_depth_m != 0:
         raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m must be below "
                         f"scene.bed_thickness_m = {s.bed_thickness_m:g} m")
+    if not s.fixed_base_m < s.bed_thickness_m - 2 * g.diameter_m and s.fixed_base_m != 0:
+        fit = allowed_range(0.0, s.bed_thickness_m - 2 * g.diameter_m, "m", "g", hi_open=True,
+                            empty="the bed is not thicker than 2 d50")
+        raise CaseError(f"scene.fixed_base_m = {s.fixed_base_m:g} m leaves less than 2 d50 of "
+                        f"free bed under scene.bed_thickness_m = {s.bed_thickness_m:g} m: {fit}")
     if 0 < s.frozen_depth_m < 2 * g.diameter_m:
         deep = allowed_range(2 * g.diameter_m, s.bed_thickness_m, "m", "g", hi_open=True,
                              empty="the bed is not thicker than 2 d50")

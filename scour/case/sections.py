@@ -145,6 +145,12 @@ class Scene(Section):
                                    "are frozen: not integrated, no contacts among them, still "
                                    "seen by the fluid; they wake when the local surface comes "
                                    "this close (yade_scripts/freezing.py; 0: none frozen)")
+    fixed_base_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                             doc="sand_bed: grains whose centre is below this height above "
+                                 "the floor are fixed for the whole run: a rough base standing "
+                                 "for the sand under the modelled bed (on the smooth floor a "
+                                 "thin bed slides as a sheet, docs/scour.md); still seen by the "
+                                 "fluid, never woken (0: none)")
     frozen_exclusion_radius_m: float = si("m", 0.0, lo=0.0, hi=100.0,
                                           doc="sand_bed: no grain within this horizontal "
                                               "distance of the pile axis is frozen (the "
@@ -171,6 +177,11 @@ class Scene(Section):
                                     "at rest) and wakes by the sleep rules; without it the whole "
                                     "bed is integrated until it has fallen asleep "
                                     "(needs sleep_move_d50 > 0)")
+    sleep_delay_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
+                              doc="sand_bed, with sleep_at_release: the bed falls asleep this "
+                                  "long after the release, not at it; meanwhile every grain "
+                                  "above the frozen layer is integrated, so the released bed "
+                                  "can yield to the flow's load first (docs/scour.md)")
     seed: int = si("1", 1, lo=0, hi=2 ** 31 - 1, doc="random seed of the deposited bed")
     bed_tile_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                           doc="sand_bed: deposit one [Lx, Ly] tile (no pile) and repeat it over "

@@ -54,6 +54,10 @@ def test_the_bed_outside_the_radius_sleeps_and_stays_put(tiny_run):
     # most of the far bed never moved (asleep or frozen all along), the near bed did
     assert np.mean(move[far] == 0.0) > 0.5, np.mean(move[far] == 0.0)
     assert np.mean(move[near] > 0.0) > 0.5, np.mean(move[near] > 0.0)
+    # the fixed base did not move anywhere, the pile's foot included
+    base = g0["z_m"][k0] < c["scene"]["fixed_base_m"]
+    assert base.sum() > 100 and np.all(move[base] == 0.0), np.max(move[base])
+    assert f"{base.sum()} fixed (the base" in log
 
 
 def test_grains_balance(tiny_run):

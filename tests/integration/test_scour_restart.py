@@ -13,6 +13,7 @@ import sys
 import time
 
 import numpy as np
+import pytest
 
 from conftest import ROOT
 from scour.launch import resume as run_mod
@@ -43,13 +44,19 @@ def _live_processes_of(run_dir):
     return out
 
 
-def test_killed_and_resumed_run_ends_with_the_uninterrupted_bed(built, tmp_path):
+# "release at the checkpoint": the spin-up ends on the checkpoint's iteration. The
+# checkpoint is written first in that iteration, with the bed still held; a resume
+# from it once skipped the release and left the whole bed held for good
+@pytest.mark.parametrize("spinup", [[], ["--set", "scene.spinup_time_s=0.05"]],
+                         ids=["release-before-checkpoint", "release-at-checkpoint"])
+def test_killed_and_resumed_run_ends_with_the_uninterrupted_bed(built, tmp_path, spinup):
     env = dict(os.environ, PYTHONPATH=str(ROOT))
+    overrides = OVERRIDES + spinup
     ref, cut = tmp_path / "uninterrupted", tmp_path / "killed"
-    subprocess.run(_scour("run", "scour-tiny", "--out", str(ref), *OVERRIDES), check=True,
+    subprocess.run(_scour("run", "scour-tiny", "--out", str(ref), *overrides), check=True,
                    cwd=ROOT, env=env, capture_output=True)
 
-    proc = subprocess.Popen(_scour("run", "scour-tiny", "--out", str(cut), *OVERRIDES),
+    proc = subprocess.Popen(_scour("run", "scour-tiny", "--out", str(cut), *overrides),
                             cwd=ROOT, env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     # both sides whole at 0.05 s: the DEM checkpoint and the fluid's marker

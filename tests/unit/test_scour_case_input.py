@@ -78,3 +78,21 @@ def test_sleep_at_release_needs_sleep_rules():
     c = case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_at_release=true",
                                                       "scene.sleep_move_d50=0.01"])
     assert c.scene.sleep_at_release is True
+
+
+def test_sleep_delay_needs_sleep_at_release():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-demo", ["scene.sleep_delay_s=0.01"])
+    assert "scene.sleep_delay_s" in str(e.value) and "sleep_at_release" in str(e.value)
+    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_delay_s=0.01"])
+    assert c.scene.sleep_delay_s == 0.01
+
+
+def test_fixed_base_leaves_a_free_bed_on_top():
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.fixed_base_m=0.9e-3"])
+    msg = str(e.value)
+    assert "scene.fixed_base_m" in msg and "allowed range [0, 0.00056)" in msg, msg
+    with pytest.raises(case_mod.CaseError):
+        case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.fixed_base_m=-1e-4"])
+    assert case_mod.load(ROOT / "cases" / "scour-paper-tiny").scene.fixed_base_m == 2.7e-4
