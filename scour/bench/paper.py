@@ -96,8 +96,8 @@ def cost(run_dir: Path, stretch_s: float) -> dict:
         "dt_fluid_s": case.coupling.dt_fluid_s,
         "dem_steps_per_exchange": case.coupling.dem_steps_per_exchange,
         "skips": {k: getattr(case.scene, k) for k in (
-            "frozen_depth_m", "sleep_move_d50", "sleep_wake_force",
-            "sleep_exclusion_radius_m", "sleep_at_release")},
+            "frozen_depth_m", "fixed_base_m", "sleep_move_d50", "sleep_wake_force",
+            "sleep_exclusion_radius_m", "sleep_at_release", "sleep_delay_s")},
         "freezing_at_end": files.read_json(run_dir / "yade" / "final.json",
                                            "final state").get("freezing"),
         "requested_stretch_s": stretch_s,

@@ -85,3 +85,32 @@ def test_the_cost_record_covers_the_released_stretch(tiny_run):
     assert cost["peak_rss_gb"]["yade"] > 0 and cost["peak_rss_gb"]["fluid"] > 0
     # the collider the freezer replaced is still counted
     assert any(e.get("replaced") for e in ty["engines"])
+
+
+def test_a_delayed_sleep_lets_the_released_bed_move_first(built, tmp_path):
+    """scene.sleep_delay_s: the bed is integrated for that long after the release, then
+    falls asleep as at the release; the grains far from the pile moved meanwhile."""
+    out = tmp_path / "run"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    r = subprocess.run([sys.executable, "-m", "scour", "run", "scour-paper-tiny", "--out",
+                        str(out), "--set", "scene.sleep_delay_s=0.004"],
+                       cwd=ROOT, env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    log = (out / "log.yade").read_text()
+    i_release = log.index("grains released")
+    i_plan = log.index("the bed falls asleep at iteration")
+    i_sleep = log.index("grains asleep at the release")
+    assert i_release < i_sleep and i_plan < i_sleep
+    final = json.loads((out / "yade" / "final.json").read_text())["freezing"]
+    assert final["asleep"] > 0
+    c = _case(out)
+    g0 = read_grains(out / "yade" / "grains" / "0.csv")
+    g1 = read_grains(out / "yade" / "grains" / f"{c['run']['end_time_s']:g}.csv")
+    i0 = {int(i): k for k, i in enumerate(g0["id"])}
+    k0 = np.array([i0[int(i)] for i in g1["id"]])
+    move = np.hypot(g1["x_m"] - g0["x_m"][k0], g1["z_m"] - g0["z_m"][k0])
+    r_axis = np.hypot(g1["x_m"] - c["pile"]["x_m"], g1["y_m"] - 0.5 * c["domain"]["max_m"][1])
+    far = (r_axis > c["scene"]["sleep_exclusion_radius_m"] + 4 * c["grains"]["diameter_m"]) \
+        & (g0["z_m"][k0] > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"])
+    # asleep from the release (the shipped case) most of these never move at all
+    assert np.mean(move[far] > 0.0) > 0.5, np.mean(move[far] > 0.0)
