@@ -51,6 +51,50 @@ def cmd_run(args) -> int:
     return 0
 
 
+def _fluid_overrides(args) -> list:
+    over = list(args.set or [])
+    if args.fluid_ranks is not None:
+        over.append(f"run.fluid_ranks={args.fluid_ranks}")
+    return over
+
+
+def cmd_fluid_case(args) -> int:
+    from scour.launch import user_script
+    c = user_script.load_fluid(args.case, _fluid_overrides(args))
+    out = user_script.fluid_case(c, Path(args.out))
+    print(f"[fluid-case] {out}: {c.n_cells} cells, dt {c.coupling.dt_fluid_s:g} s, K = "
+          f"{c.run.fluid_ranks}, drag {c.coupling.drag}, ends on YADE's "
+          f"{'killMPI() (10)' if c.coupling.terminate_signal == 'ten' else 'negative count'}; "
+          f"run a script against it with `scour yade SCRIPT.py --fluid {out}`", flush=True)
+    return 0
+
+
+def cmd_yade(args) -> int:
+    from scour.launch import run, user_script
+    argv = user_script.script_argv(Path(args.script), args.script_args)
+    c = user_script.load_fluid(args.fluid, _fluid_overrides(args))
+    src = Path(args.fluid)
+    src = src if (src / user_script.CASE_FILE).exists() and not (src / "case.toml").exists() \
+        else None
+    out = Path(args.out) if args.out else (
+        Path("runs") / f"{Path(args.script).stem}-{time.strftime('%Y%m%d-%H%M%S')}")
+    user_script.prepare_run(c, src, out)
+    print(f"[yade] {args.script} : scourFoam on {c.n_cells} cells, K = {c.run.fluid_ranks} "
+          f"-> {out}", flush=True)
+    rec = run.launch(c, out, prepared=True, yade_argv=argv)
+    print(f"[yade] done: rc {rec['returncode']}, wall {rec['wall_s']:.1f} s; logs "
+          f"{out}/log.yade, {out}/log.scourFoam.*", flush=True)
+    return 0
+
+
+def cmd_env(args) -> int:
+    from scour.launch import user_script
+    for line in user_script.env_lines(args.fluid or "FLUID_CASE_DIR", args.fluid_ranks or 1,
+                                      args.script or "script.py"):
+        print(line)
+    return 0
+
+
 def cmd_validate(args) -> int:
     if args.what == "settling":
         from scour.validate import settling
@@ -121,6 +165,30 @@ def main(argv=None) -> int:
             p.add_argument("--resume", metavar="RUN_DIR",
                            help="continue a killed sand-bed run from its last checkpoint")
         p.set_defaults(fn=fn)
+    f = sub.add_parser("fluid-case", help="write the OpenFOAM case scourFoam runs against "
+                                          "your own YADE script (no scene needed)")
+    f.add_argument("case", help="case directory, case.toml, or a name under cases/")
+    f.add_argument("--out", required=True, help="the OpenFOAM case folder to write")
+    f.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K (decomposed for K >= 2)")
+    f.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="override a case value (repeatable)")
+    f.set_defaults(fn=cmd_fluid_case)
+    y = sub.add_parser("yade", help="run your own YADE script (FoamCoupling) against scourFoam")
+    y.add_argument("script", help="the YADE script (from yadeimport import *; initMPI(); ...); "
+                                  "its own arguments go after --")
+    y.add_argument("--fluid", required=True,
+                   help="a case (name, folder or TOML) or a folder written by scour fluid-case")
+    y.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K")
+    y.add_argument("--out", help="run directory (default runs/<script>-<time>)")
+    y.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="override a value of the fluid's case (repeatable)")
+    y.set_defaults(fn=cmd_yade)
+    n = sub.add_parser("env", help="print the environment and the mpiexec line of a by-hand "
+                                   "coupled job")
+    n.add_argument("script", nargs="?", help="the YADE script to show in the command line")
+    n.add_argument("--fluid", help="the fluid case folder to show in the command line")
+    n.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K")
+    n.set_defaults(fn=cmd_env)
     e = sub.add_parser("export-bed", help="bed surface, profiles and scour depth of a run")
     e.add_argument("run_dir", help="a sand-bed run directory")
     e.add_argument("--format", default="csv,vtk,png", help="comma-separated: csv, vtk, png")
@@ -197,9 +265,17 @@ def main(argv=None) -> int:
     w.add_argument("--concurrency", type=int, help="runs at a time (default: the study's)")
     w.add_argument("--base", help="base case (overrides the study's)")
     w.set_defaults(fn=cmd_sweep)
-    debug = _top_level_debug(sys.argv[1:] if argv is None else argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = _top_level_debug(argv)
+    # `scour yade SCRIPT ... -- ARGS`: everything after the first -- is the script's
+    script_args = argv[argv.index("--") + 1:] if "--" in argv else []
+    argv = argv[:argv.index("--")] if "--" in argv else argv
     try:
         args = ap.parse_args(argv)
+        if script_args and args.cmd != "yade":
+            raise case_mod.CaseError(f"arguments after -- ({' '.join(script_args)}) are only "
+                                     f"for scour yade (the script's own)")
+        args.script_args = script_args
         return args.fn(args)
     except case_mod.CaseError as e:
         if debug:

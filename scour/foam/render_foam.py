@@ -173,11 +173,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "PISO": {"nCorrectors": 2, "nNonOrthogonalCorrectors": 0,
                  "pRefCell": 0, "pRefValue": 0, "momentumPredictor": "yes"},
     })
-    _write(fluid_dir / "system/decomposeParDict", {
-        "numberOfSubdomains": run.fluid_ranks,
-        "method": "simple",
-        "coeffs": {"n": Vector(1, 1, run.fluid_ranks)},
-    })
+    write_decomposition(fluid_dir, run.fluid_ranks)
 
     # ---- constant -----------------------------------------------------------
     f = case.fluid
@@ -227,6 +223,15 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
 
 PILE_ROLES = {"inlet": "inlet", "outlet": "outlet", "sides": "symmetry", "top": "symmetry",
               "bed": "wall", "pile": "wall"}
+
+
+def write_decomposition(fluid_dir: Path, ranks: int) -> None:
+    """system/decomposeParDict: `ranks` slabs along z."""
+    _write(Path(fluid_dir) / "system/decomposeParDict", {
+        "numberOfSubdomains": ranks,
+        "method": "simple",
+        "coeffs": {"n": Vector(1, 1, ranks)},
+    })
 
 
 def write_fields(case: Case, fluid_dir: Path) -> None:

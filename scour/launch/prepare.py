@@ -50,16 +50,26 @@ def prepare(case: case_mod.Case, run_dir: Path) -> Path:
             log.unlink()
     run_dir.mkdir(parents=True, exist_ok=True)
     case_mod.save_json(case, run_dir / "case.json")
-    fluid = render_foam.write_case(case, run_dir / "fluid", coupled=not case.fluid_only)
-    env = foam_env()
-    run_tool(["blockMesh", "-case", str(fluid)], run_dir, run_dir / "log.blockMesh", env)
-    render_foam.write_fields(case, fluid)
+    fluid = make_fluid(case, run_dir / "fluid", run_dir, coupled=not case.fluid_only)
     if case.scene.kind == "sand_bed":
         deposit_bed(run_dir)
     if case.run.fluid_ranks > 1:
-        run_tool(["decomposePar", "-force", "-case", str(fluid)], run_dir,
-                  run_dir / "log.decomposePar", env)
+        decompose(fluid, run_dir)
     return fluid
+
+
+def make_fluid(case: case_mod.Case, fluid_dir: Path, log_dir: Path, coupled: bool = True) -> Path:
+    """The OpenFOAM case of a case: constant/, system/, the mesh and 0/ (logs in log_dir)."""
+    fluid = render_foam.write_case(case, fluid_dir, coupled=coupled)
+    run_tool(["blockMesh", "-case", str(fluid)], log_dir, log_dir / "log.blockMesh", foam_env())
+    render_foam.write_fields(case, fluid)
+    return fluid
+
+
+def decompose(fluid_dir: Path, log_dir: Path) -> None:
+    """processor*/ for `-parallel` (system/decomposeParDict holds the rank count)."""
+    run_tool(["decomposePar", "-force", "-case", str(fluid_dir)], log_dir,
+             log_dir / "log.decomposePar", foam_env())
 
 
 DEPOSIT_SCRIPT = YADE_SCRIPTS / "deposit_bed.py"

@@ -36,12 +36,16 @@ YADE_SCRIPT = YADE_SCRIPTS / "run_coupled.py"
 FLUID_RANK = ROOT / "foam_coupling" / "run_fluid_rank.sh"
 
 
-def mpiexec_command(case: case_mod.Case, run_dir: Path) -> list:
+def mpiexec_command(case: case_mod.Case, run_dir: Path, yade_argv=None) -> list:
+    """yade_argv: the DEM side's program and arguments (default: our run_coupled.py
+    with the case's threads; `scour yade` gives a user's script)."""
     K = case.run.fluid_ranks
     env = foam_env()
     fluid_ld = f"{env['FOAM_PSTREAM_SPLIT']}:{env.get('LD_LIBRARY_PATH', '')}"
+    if yade_argv is None:
+        yade_argv = [str(YADE_SCRIPT), "-j", str(case.run.yade_threads)]
     cmd = ["mpiexec", "--oversubscribe",
-           "-n", "1", SYSTEM_PYTHON, "-u", str(YADE_SCRIPT), "-j", str(case.run.yade_threads),
+           "-n", "1", SYSTEM_PYTHON, "-u", *yade_argv,
            ":",
            # -x applies per application context (protocol spec 2.1): after the ':'.
            "-n", str(K), "-x", f"LD_LIBRARY_PATH={fluid_ld}",
@@ -65,13 +69,14 @@ def fluid_only_command(case: case_mod.Case, run_dir: Path) -> list:
 
 
 def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
-           prepared=False) -> dict:
+           prepared=False, yade_argv=None) -> dict:
     """Run the job to the end; returns run.json. Raises RunError on failure.
 
     A scene with grains runs the MPMD job YADE : scourFoam; a scene without
     grains (scene.kind = 'none') runs the fluid solver alone. resume_t: continue
     from that checkpoint (resume()), without preparing the run directory again.
     prepared: the caller ran prepare() already (tests that edit the case first).
+    yade_argv: a user's script and its arguments as the DEM side (`scour yade`).
     """
     run_dir = Path(run_dir).resolve()
     if resume_t is None and not prepared:
@@ -83,18 +88,21 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     env.setdefault("OMPI_MCA_mpi_yield_when_idle", "1")
     if resume_t is not None:
         env["SCOUR_RESUME_T"] = resume_t
-    if case.fluid_only:
+    # a user's script is the DEM side of a case read as a fluid (scene.kind none)
+    fluid_only = case.fluid_only and yade_argv is None
+    if fluid_only:
         cmd = fluid_only_command(case, run_dir)
         log_name = "log.scourFoam"
     else:
-        cmd = mpiexec_command(case, run_dir)
+        cmd = mpiexec_command(case, run_dir, yade_argv)
         env["SCOUR_CASE"] = str(run_dir / "case.json")
         env["SCOUR_RUN_DIR"] = str(run_dir)
         env["PYTHONPATH"] = f"{BUILD / 'yadeimport'}:{ROOT}"
         yadeimport_link()
         log_name = "log.yade" if resume_t is None else f"log.yade.resume-{resume_t}"
     record = {"command": cmd, "fluid_ranks": case.run.fluid_ranks,
-              "fluid_only": case.fluid_only,
+              "fluid_only": fluid_only,
+              **({"yade_script": yade_argv} if yade_argv is not None else {}),
               "started": time.strftime("%Y-%m-%dT%H:%M:%S"), **versions()}
     write_json(run_dir / "run.json", record, default=str)
 
@@ -104,7 +112,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     last = [time.time()]
     lines: list = []
     repeats = {"not found in FOAM": 0}
-    progress = _FluidProgress(case, echo and case.fluid_only)
+    progress = _FluidProgress(case, echo and fluid_only)
 
     def pump():
         with open(run_dir / log_name, "w") as log:
@@ -132,17 +140,17 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
                           default=0.0)
         quiet = time.time() - max(last[0], fluid_mtime)
         if quiet > case.run.stall_timeout_s:
-            stalled = _end_stalled(proc.pid, run_dir, log_name, last[0], case)
+            stalled = _end_stalled(proc.pid, run_dir, log_name, last[0], case, fluid_only)
             break
     rc = proc.wait()
     reader.join(timeout=5)
     record.update(returncode=rc, wall_s=time.time() - t0)
     write_json(run_dir / "run.json", record, default=str)
-    if rc == 0 and not stalled and case.fluid_only and case.run.fluid_ranks > 1:
+    if rc == 0 and not stalled and fluid_only and case.run.fluid_ranks > 1:
         run_tool(["reconstructPar", "-case", str(run_dir / "fluid")], run_dir,
                   run_dir / "log.reconstructPar", env)
     if rc != 0 or stalled:
-        if case.fluid_only:
+        if fluid_only:
             raise RunError("fluid-only run failed: " + explain_fluid_failure(
                 rc, "".join(lines), run_dir, stalled))
         raise RunError("run failed: " + explain_failure(rc, "".join(lines), run_dir, stalled))
@@ -150,7 +158,7 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
 
 
 def _end_stalled(root: int, run_dir: Path, log_name: str, last_line: float,
-                 case: case_mod.Case) -> str:
+                 case: case_mod.Case, fluid_only: bool) -> str:
     """Kill a job that went quiet; returns the message naming the side that hung.
 
     Its processes are read before the kill (a stopped one is in state T). mpiexec's
@@ -159,7 +167,7 @@ def _end_stalled(root: int, run_dir: Path, log_name: str, last_line: float,
     continued, and a rank whose lifeline failed would outlive mpiexec."""
     procs = processes.of_job(root)
     why = explain_stall(procs, run_dir, log_name, last_line, case.run.stall_timeout_s,
-                        case.fluid_only)
+                        fluid_only)
     try:
         os.killpg(root, signal.SIGKILL)
     except OSError:

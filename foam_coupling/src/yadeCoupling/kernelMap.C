@@ -108,10 +108,15 @@ void Foam::yade::kernelMap::mapGaussian
     if (candCells_.size() != n)
     {
         candCells_.setSize(n);
+        // setSize leaves the new entries as the heap had them: the rebuild test
+        // below reads candCentre_ before any list is made, and a stale huge value
+        // overflowed there (K = 2, 18 grains of a user's script: an FPE)
         candCentre_.setSize(n);
+        candCentre_ = Zero;
         candReach_.setSize(n);
         candReach_ = -1;
         mapCentre_.setSize(n);
+        mapCentre_ = Zero;
         mapSigma_.setSize(n);
         mapRadius_.setSize(n);
         mapOwner_.setSize(n);

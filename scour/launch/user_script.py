@@ -1,0 +1,111 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Copyright (C) 2026 The scour project
+"""A user's own YADE script as the DEM side: `scour fluid-case` writes the OpenFOAM case
+scourFoam runs, `scour yade SCRIPT.py` launches the MPMD job with the script in place of
+yade_scripts/run_coupled.py, and `scour env` prints what a by-hand launch needs.
+
+    fluid-case dir/     an ordinary OpenFOAM case (0/ constant/ system/, processor*/ for
+                        K >= 2) plus case.json, the resolved case it came from
+    script run dir/     as `scour run`: case.json, run.json, fluid/ (a copy), log.yade,
+                        log.scourFoam.R; the script runs with this folder as its cwd
+"""
+from __future__ import annotations
+
+import shlex
+import shutil
+from pathlib import Path
+
+from scour import case as case_mod
+from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, resolve_case
+from scour.foam import render_foam
+
+from . import prepare as prepare_mod
+from .environment import foam_env, solver_binary, yadeimport_link
+
+# The fluid side of a user's script knows nothing of its scene: the case is read as a
+# fluid (scene.kind none skips every DEM check), and scourFoam ends on YADE's own
+# killMPI() (it broadcasts 10). A script that sends a negative count instead sets
+# coupling.terminate_signal = "negative" with --set.
+FLUID_DEFAULTS = ["scene.kind=none", "coupling.terminate_signal=ten"]
+CASE_FILE = "case.json"
+
+
+def load_fluid(case_ref: str, overrides=()) -> case_mod.Case:
+    """A case for the fluid side alone: a case name, folder or TOML, or a folder that
+    `scour fluid-case` wrote (its case.json)."""
+    p = Path(case_ref)
+    if p.is_dir() and (p / CASE_FILE).exists() and not (p / "case.toml").exists():
+        return case_mod.load(p / CASE_FILE, list(overrides))
+    return case_mod.load(resolve_case(case_ref), FLUID_DEFAULTS + list(overrides))
+
+
+def fluid_case(case: case_mod.Case, out: Path) -> Path:
+    """`scour fluid-case`: the OpenFOAM case of `case` in out (logs there too)."""
+    out = Path(out)
+    if out.exists() and any(out.iterdir()) and not (out / CASE_FILE).exists():
+        raise case_mod.CaseError(f"--out {out} exists and was not written by scour fluid-case "
+                                 f"(no {CASE_FILE}); choose another --out")
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    case_mod.save_json(case, out / CASE_FILE)
+    prepare_mod.make_fluid(case, out, out, coupled=True)
+    if case.run.fluid_ranks > 1:
+        prepare_mod.decompose(out, out)
+    return out
+
+
+def prepare_run(case: case_mod.Case, fluid_src: Path | None, run_dir: Path) -> Path:
+    """The run directory of a script run: case.json and fluid/, written from the case
+    or copied from a fluid-case folder (never run in place: the solver writes its time
+    folders into the case)."""
+    run_dir = prepare_mod.check_out(run_dir)
+    if run_dir.exists():
+        for name in ("fluid", "yade"):
+            shutil.rmtree(run_dir / name, ignore_errors=True)
+        for log in run_dir.glob("log.*"):
+            log.unlink()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    case_mod.save_json(case, run_dir / CASE_FILE)
+    fluid = run_dir / "fluid"
+    if fluid_src is None:
+        prepare_mod.make_fluid(case, fluid, run_dir, coupled=True)
+    else:
+        shutil.copytree(fluid_src, fluid, ignore=shutil.ignore_patterns(
+            "log.*", "processor*", CASE_FILE))
+    if case.run.fluid_ranks > 1:
+        # a fluid-case folder may have been written for another K
+        render_foam.write_decomposition(fluid, case.run.fluid_ranks)
+        prepare_mod.decompose(fluid, run_dir)
+    return fluid
+
+
+def script_argv(script: Path, args) -> list:
+    script = Path(script)
+    if not script.is_file():
+        raise case_mod.CaseError(f"scour yade {script}: no such script file")
+    return [str(script.resolve()), *args]
+
+
+def env_lines(fluid_dir: str = "FLUID_CASE_DIR", K: int = 1,
+              script: str = "script.py") -> list:
+    """`scour env`: the exports and the by-hand command line of a coupled job."""
+    yadeimport_link()
+    foam_env()                      # refuses a missing build with its one-line message
+    par = " -parallel" if K > 1 else ""
+    pythonpath = f"{BUILD / 'yadeimport'}:{ROOT}"
+    return [
+        "# the environment of a coupled job YADE : scourFoam (paste it, or eval \"$(scour env)\")",
+        "# OpenFOAM v1912 and our build (scourFoam, libyadeCoupling, the split Pstream):",
+        f"source {shlex.quote(str(BUILD / 'foam_env.sh'))}",
+        "# `from yadeimport import *` in the script (YADE as a module, yade-double):",
+        f"export PYTHONPATH={shlex.quote(pythonpath)}",
+        "# Open MPI as root; waiting ranks yield their core:",
+        "export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+        "export OMPI_MCA_mpi_yield_when_idle=1",
+        "# then, from the run folder: YADE first and exactly one YADE rank; -x after the ':'"
+        " gives only the fluid ranks our Pstream",
+        f"# mpiexec -n 1 {SYSTEM_PYTHON} -u {script} : -n {K} -x "
+        f"LD_LIBRARY_PATH=$FOAM_PSTREAM_SPLIT:$LD_LIBRARY_PATH {solver_binary()} -case "
+        f"{fluid_dir}{par}",
+    ]
