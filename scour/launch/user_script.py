@@ -41,10 +41,8 @@ def load_fluid(case_ref: str, overrides=()) -> case_mod.Case:
 
 def fluid_case(case: case_mod.Case, out: Path) -> Path:
     """`scour fluid-case`: the OpenFOAM case of `case` in out (logs there too)."""
-    out = Path(out)
-    if out.exists() and any(out.iterdir()) and not (out / CASE_FILE).exists():
-        raise case_mod.CaseError(f"--out {out} exists and was not written by scour fluid-case "
-                                 f"(no {CASE_FILE}); choose another --out")
+    # a file, a folder under a file, a non-empty folder without case.json: refused
+    out = prepare_mod.check_out(out)
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)

@@ -82,7 +82,9 @@ def test_script_arguments_after_the_double_dash(fluid_dir, tmp_path):
 @pytest.mark.parametrize("args, words", [
     (["yade", "no_such_script.py", "--fluid", "script-box"], "no such script file"),
     (["yade", str(EXAMPLE), "--fluid", "no-such-case"], "not found"),
-    (["fluid-case", "script-box", "--out", str(ROOT / "cases")], "not written by scour fluid-case"),
+    (["fluid-case", "script-box", "--out", str(ROOT / "cases")], "is not a run directory"),
+    (["fluid-case", "script-box", "--out", str(ROOT / "README.md")], "is a file"),
+    (["check", "script-box", "--", "1000"], "only for scour yade"),
 ])
 def test_bad_input_is_one_line_and_launches_nothing(args, words):
     r = _scour(*args)

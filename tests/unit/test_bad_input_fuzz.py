@@ -393,6 +393,14 @@ def test_wrong_paths_every_command(calls, tmp_path):
         refused(calls, ["check", d[key]], name="paths")
         refused(calls, ["run", d[key], "--out", tmp_path / "o"], name="paths")
         refused(calls, ["sweep", d[key], "--list"], name="paths")
+    example = CASES.parent / "yade_scripts" / "examples" / "plain_foamcoupling.py"
+    for key in ("missing", "file", "empty", "corrupt", "list-json", "bad-case-json"):
+        refused(calls, ["fluid-case", d[key], "--out", tmp_path / "fc"], name="paths")
+        refused(calls, ["yade", example, "--fluid", d[key], "--out", tmp_path / "y"],
+                name="paths")
+    for key in ("missing", "empty"):
+        refused(calls, ["yade", d[key], "--fluid", "stokes_settling"], name="paths")
+    refused(calls, ["fluid-case", "stokes_settling", "--out", d["file"]], name="paths")
     refused(calls, ["export-bed", d["bed-run"], "--format", "gif"], "gif", name="paths")
     for argv in (["check", "no-such-case"], ["run", "no-such-case"], ["run"],
                  ["run", "stokes_settling", "--out", d["file"]],
