@@ -25,7 +25,7 @@ from scour.core.atomic import write_json
 from scour.core.errors import RunError
 from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS
 
-from . import processes
+from . import processes, script_mistakes
 from .environment import foam_env, run_tool, solver_binary, versions, yadeimport_link
 from .failures import explain_failure, explain_fluid_failure, explain_stall
 from .prepare import prepare
@@ -149,6 +149,12 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     if rc == 0 and not stalled and fluid_only and case.run.fluid_ranks > 1:
         run_tool(["reconstructPar", "-case", str(run_dir / "fluid")], run_dir,
                   run_dir / "log.reconstructPar", env)
+    if (rc != 0 or stalled) and yade_argv is not None:
+        why = ((script_mistakes.explain_stall(run_dir, yade_argv[0]) if stalled else "")
+               or script_mistakes.explain("".join(lines), run_dir, yade_argv[0]))
+        if why:
+            raise RunError(f"run failed: {why}. Logs: {run_dir}/log.yade, "
+                           f"{run_dir}/log.scourFoam.*")
     if rc != 0 or stalled:
         if fluid_only:
             raise RunError("fluid-only run failed: " + explain_fluid_failure(

@@ -99,3 +99,32 @@ def test_env_prints_what_a_by_hand_launch_needs(built):
     assert "foam_env.sh" in r.stdout and "PYTHONPATH=" in r.stdout
     assert "mpiexec -n 1" in r.stdout and "my_script.py : -n 2" in r.stdout
     assert "-case FLUID -parallel" in r.stdout
+
+
+# (name, (old line, new line) in the example, words of the one-line message)
+MISTAKES = [
+    ("raises", ("O.run(STEPS, True)", "O.run(STEPS, True)\nraise ValueError('user bug')"),
+     ["raised ValueError: user bug at raises.py line"]),
+    ("no_kill", ("fluidCoupling.killMPI()", "pass"), ["ended without killMPI()"]),
+    ("no_init", ("initMPI()                  # first", "pass  # "), ["before initMPI()"]),
+    ("mpi4py_first", ("initMPI()                  # first",
+                      "from mpi4py import MPI\ninitMPI()  # "), ["mpi4py was imported before"]),
+    ("ten_grains", ("for i in range(3):\n    for j in range(3):\n        for k in range(3):",
+                    "for i in range(2):\n    for j in range(1):\n        for k in range(5):"),
+     ["exactly 10 grains"]),
+]
+
+
+@pytest.mark.parametrize("name, edit, words", MISTAKES, ids=[m[0] for m in MISTAKES])
+def test_script_mistakes_get_a_message_naming_them(fluid_dir, tmp_path, name, edit, words):
+    text = EXAMPLE.read_text()
+    assert edit[0] in text, edit[0]
+    script = tmp_path / f"{name}.py"
+    script.write_text(text.replace(edit[0], edit[1], 1))
+    r = _scour("yade", str(script), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"),
+               "--set", "run.stall_timeout_s=10")
+    assert r.returncode == 1, r.stdout[-2000:] + r.stderr[-2000:]
+    msg = r.stderr.strip().splitlines()[-1]
+    assert msg.startswith("scour: run failed: the ") and "Traceback" not in r.stderr, r.stderr
+    for w in words:
+        assert w in msg, msg
