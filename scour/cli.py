@@ -82,6 +82,9 @@ def cmd_yade(args) -> int:
     print(f"[yade] {args.script} : scourFoam on {c.n_cells} cells, K = {c.run.fluid_ranks} "
           f"-> {out}", flush=True)
     rec = run.launch(c, out, prepared=True, yade_argv=argv)
+    from scour.launch import script_mistakes
+    for w in script_mistakes.warnings(out, args.script):
+        print(f"[yade] WARNING {w}", flush=True)
     print(f"[yade] done: rc {rec['returncode']}, wall {rec['wall_s']:.1f} s; logs "
           f"{out}/log.yade, {out}/log.scourFoam.*", flush=True)
     return 0

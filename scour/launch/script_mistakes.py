@@ -23,6 +23,9 @@ def explain(output: str, run_dir: Path, script: str) -> str:
                 f"initMPI() (mpi4py initialises MPI on import); {FIX_INIT}")
     if re.search(r"called before MPI_INIT was invoked|before MPI_INIT completed", output):
         return f"the YADE script {name} used MPI before initMPI() (or never called it): {FIX_INIT}"
+    if re.search(r"shared_ptr<T>::operator->\(\).*T = yade::Sphere", output):
+        return (f"the id list of {name} holds a body that is not a sphere (FoamCoupling reads "
+                f"the radius of every listed body): give setIdList the ids of spheres only")
     raised = _raised(output, name)
     if raised:
         return raised
@@ -31,6 +34,25 @@ def explain(output: str, run_dir: Path, script: str) -> str:
         return (f"the YADE script {name} ended without killMPI(): end it with "
                 f"fluidCoupling.killMPI() (it tells the fluid to stop, then finalises MPI)")
     return ""
+
+
+def warnings(run_dir: Path, script: str) -> list:
+    """Mistakes a script run survives, told after it ended: no grain coupled on any
+    exchange (no id list), YADE's clock drifting from the fluid's."""
+    out, name = [], Path(script).name
+    counts, drift = [], ""
+    for log in sorted(Path(run_dir).glob("log.scourFoam.*")):
+        text = log.read_text(errors="replace")
+        counts += [int(n) for n in re.findall(r"^Coupling: (\d+) grains, stage", text, re.M)]
+        m = re.search(r"^\s*(YADE dt .* the clocks drift apart)", text, re.M)
+        drift = drift or (m.group(1) if m else "")
+    if counts and max(counts) == 0:
+        out.append(f"the fluid saw no coupled grain on any exchange: {name} set no id list "
+                   f"(fluidCoupling.setIdList(ids)), so nothing felt the fluid")
+    if drift:
+        out.append(f"{drift} ({name}: set O.dt = dt_fluid / N, a hair below, and keep it "
+                   f"fixed)")
+    return out
 
 
 def explain_stall(run_dir: Path, script: str) -> str:

@@ -109,6 +109,8 @@ MISTAKES = [
     ("no_init", ("initMPI()                  # first", "pass  # "), ["before initMPI()"]),
     ("mpi4py_first", ("initMPI()                  # first",
                       "from mpi4py import MPI\ninitMPI()  # "), ["mpi4py was imported before"]),
+    ("wall_id", ("fluidCoupling.setIdList(ids)", "fluidCoupling.setIdList([0] + ids[1:])"),
+     ["not a sphere", "ids of spheres only"]),
     ("ten_grains", ("for i in range(3):\n    for j in range(3):\n        for k in range(3):",
                     "for i in range(2):\n    for j in range(1):\n        for k in range(5):"),
      ["exactly 10 grains"]),
@@ -128,3 +130,28 @@ def test_script_mistakes_get_a_message_naming_them(fluid_dir, tmp_path, name, ed
     assert msg.startswith("scour: run failed: the ") and "Traceback" not in r.stderr, r.stderr
     for w in words:
         assert w in msg, msg
+
+
+# mistakes a run survives: it ends with rc 0 and a warning naming the mistake
+SURVIVED = [
+    ("no_ids", ("fluidCoupling.setIdList(ids)", "pass"), "set no id list"),
+    ("drifting_clock", ("O.dt = DT_FLUID / N_SUB * (1 - 1e-9)", "O.dt = DT_FLUID / 33.3"),
+     "the clocks drift apart"),
+]
+
+
+@pytest.mark.parametrize("name, edit, words", SURVIVED, ids=[m[0] for m in SURVIVED])
+def test_survived_mistakes_are_warned_of(fluid_dir, tmp_path, name, edit, words):
+    text = EXAMPLE.read_text()
+    assert edit[0] in text, edit[0]
+    script = tmp_path / f"{name}.py"
+    script.write_text(text.replace(edit[0], edit[1], 1))
+    r = _scour("yade", str(script), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"))
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    warned = [ln for ln in r.stdout.splitlines() if ln.startswith("[yade] WARNING")]
+    assert len(warned) == 1 and words in warned[0], r.stdout
+
+
+def test_a_correct_script_gets_no_warning(fluid_dir, tmp_path):
+    r = _scour("yade", str(EXAMPLE), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"))
+    assert r.returncode == 0 and "WARNING" not in r.stdout, r.stdout
