@@ -76,7 +76,8 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     grains (scene.kind = 'none') runs the fluid solver alone. resume_t: continue
     from that checkpoint (resume()), without preparing the run directory again.
     prepared: the caller ran prepare() already (tests that edit the case first).
-    yade_argv: a user's script and its arguments as the DEM side (`scour yade`).
+    yade_argv: a user's script as the DEM side (`scour yade`): the guard, the script
+    and its arguments (user_script.script_argv).
     """
     run_dir = Path(run_dir).resolve()
     if resume_t is None and not prepared:
@@ -150,8 +151,9 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
         run_tool(["reconstructPar", "-case", str(run_dir / "fluid")], run_dir,
                   run_dir / "log.reconstructPar", env)
     if (rc != 0 or stalled) and yade_argv is not None:
-        why = ((script_mistakes.explain_stall(run_dir, yade_argv[0]) if stalled else "")
-               or script_mistakes.explain("".join(lines), run_dir, yade_argv[0]))
+        script = yade_argv[1]      # after the guard (user_script.script_argv)
+        why = ((script_mistakes.explain_stall(run_dir, script) if stalled else "")
+               or script_mistakes.explain("".join(lines), run_dir, script))
         if why:
             raise RunError(f"run failed: {why}. Logs: {run_dir}/log.yade, "
                            f"{run_dir}/log.scourFoam.*")

@@ -18,6 +18,9 @@ FIX_INIT = ("call initMPI() right after `from yadeimport import *`, before FoamC
 
 def explain(output: str, run_dir: Path, script: str) -> str:
     name = Path(script).name
+    refused = re.search(r"\[scour-guard\] REFUSED (.*)", output)
+    if refused:
+        return f"the YADE script {name} is refused: {refused.group(1).strip()}"
     if "attempted to initialize" in output and "more than once" in output:
         return (f"the YADE script {name} initialised MPI twice: mpi4py was imported before "
                 f"initMPI() (mpi4py initialises MPI on import); {FIX_INIT}")

@@ -16,7 +16,7 @@ import shutil
 from pathlib import Path
 
 from scour import case as case_mod
-from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, resolve_case
+from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS, resolve_case
 from scour.foam import render_foam
 
 from . import prepare as prepare_mod
@@ -78,11 +78,16 @@ def prepare_run(case: case_mod.Case, fluid_src: Path | None, run_dir: Path) -> P
     return fluid
 
 
+GUARD = YADE_SCRIPTS / "script_guard.py"
+
+
 def script_argv(script: Path, args) -> list:
+    """The DEM side's argv: the guard (yade_scripts/script_guard.py: refuses a periodic
+    cell, then runs the script unchanged), the script, its arguments."""
     script = Path(script)
     if not script.is_file():
         raise case_mod.CaseError(f"scour yade {script}: no such script file")
-    return [str(script.resolve()), *args]
+    return [str(GUARD), str(script.resolve()), *args]
 
 
 def env_lines(fluid_dir: str = "FLUID_CASE_DIR", K: int = 1,

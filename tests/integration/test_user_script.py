@@ -61,7 +61,7 @@ def test_a_plain_foamcoupling_script_feels_the_fluid_on_one_and_two_ranks(fluid_
                    "--out", str(out))
         assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
         rec = json.loads((out / "run.json").read_text())
-        assert rec["returncode"] == 0 and rec["yade_script"][0] == str(EXAMPLE)
+        assert rec["returncode"] == 0 and rec["yade_script"][1] == str(EXAMPLE)
         assert len(list((out / "fluid").glob("processor*"))) == (K if K > 1 else 0)
         runs[K] = _mean_vz(out)
     for K, (vz, free) in runs.items():
@@ -111,6 +111,9 @@ MISTAKES = [
                       "from mpi4py import MPI\ninitMPI()  # "), ["mpi4py was imported before"]),
     ("wall_id", ("fluidCoupling.setIdList(ids)", "fluidCoupling.setIdList([0] + ids[1:])"),
      ["not a sphere", "ids of spheres only"]),
+    ("periodic", ("O.run(STEPS, True)", "O.periodic = True\nO.cell.hSize = Matrix3(0.02, 0, 0, "
+                  "0, 0.02, 0, 0, 0, 0.04)\nO.run(STEPS, True)"),
+     ["periodic.py is refused: O.periodic = True with FoamCoupling", "walls"]),
     ("ten_grains", ("for i in range(3):\n    for j in range(3):\n        for k in range(3):",
                     "for i in range(2):\n    for j in range(1):\n        for k in range(5):"),
      ["exactly 10 grains"]),
