@@ -158,3 +158,28 @@ def test_survived_mistakes_are_warned_of(fluid_dir, tmp_path, name, edit, words)
 def test_a_correct_script_gets_no_warning(fluid_dir, tmp_path):
     r = _scour("yade", str(EXAMPLE), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"))
     assert r.returncode == 0 and "WARNING" not in r.stdout, r.stdout
+
+
+def test_two_grain_sizes_settle_at_their_own_speeds(fluid_dir, tmp_path):
+    out = tmp_path / "two"
+    r = _scour("yade", str(EXAMPLE.parent / "two_grain_sizes.py"), "--fluid", str(fluid_dir),
+               "--out", str(out))
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    vz = {float(d): float(v) for d, v in re.findall(
+        r"d = ([0-9.]+) mm: mean vz ([0-9.e+-]+) m/s", (out / "log.yade").read_text())}
+    assert set(vz) == {0.6, 1.2}, vz
+    # both settle (slower than the free fall's 0.29 m/s at 0.03 s), the coarse faster
+    assert -0.2 < vz[1.2] < vz[0.6] < -0.03, vz
+
+
+def test_a_user_contact_law_brings_the_grains_to_rest_on_the_floor(fluid_dir, tmp_path):
+    out = tmp_path / "hm"
+    r = _scour("yade", str(EXAMPLE.parent / "hertz_rolling.py"), "--fluid", str(fluid_dir),
+               "--out", str(out))
+    assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
+    m = re.search(r"mean height ([0-9.e+-]+) mm, largest speed ([0-9.e+-]+) m/s, (\d+) contacts",
+                  (out / "log.yade").read_text())
+    assert m, (out / "log.yade").read_text()[-2000:]
+    height_mm, speed, contacts = float(m.group(1)), float(m.group(2)), int(m.group(3))
+    # 27 grains of 1 mm resting in three layers: mean height about 1.5 mm, at rest
+    assert 0.5 < height_mm < 2.5 and speed < 1e-4 and contacts >= 27, m.group(0)
