@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (C) 2026 The scour project
 """`scour yade` runs a user's FoamCoupling script through this file, unchanged (runpy),
-with one check the job cannot make from outside: a YADE periodic cell is refused at the
-first O.run(), because scourFoam's meshes are closed boxes or the pile channel, with no
-cyclic patches; FoamCoupling sends positions wrapped into the cell, so a grain crossing
-it would jump across the fluid.
+with the checks the job cannot make from outside, at the first O.run(): a YADE periodic
+cell is refused (scourFoam's meshes are closed boxes or the pile channel, with no cyclic
+patches; FoamCoupling sends positions wrapped into the cell, so a grain crossing it
+would jump across the fluid), and so are exactly 10 coupled grains when the fluid ends
+on killMPI()'s 10.
 
     /usr/bin/python3 -u yade_scripts/script_guard.py SCRIPT.py [ARGS...]
 """
 import importlib
+import json
 import os
 import runpy
 import sys
@@ -16,13 +18,34 @@ import sys
 REFUSED = "[scour-guard] REFUSED"
 
 
+def _terminate_signal():
+    """The fluid's terminate signal, from the run's case.json ('ten' if unknown)."""
+    try:
+        with open(os.environ["SCOUR_CASE"]) as fh:
+            return json.load(fh)["coupling"]["terminate_signal"]
+    except (KeyError, OSError, ValueError):
+        return "ten"
+
+
+def _refuse(why):
+    print(f"{REFUSED} {why}", flush=True)
+    from mpi4py import MPI   # only now: initMPI() has run (FoamCoupling is up)
+    MPI.COMM_WORLD.Abort(4)
+
+
 def _check_before_run(omega):
-    if omega.periodic and any(type(e).__name__ == "FoamCoupling" for e in omega.engines):
-        print(f"{REFUSED} O.periodic = True with FoamCoupling: scourFoam has no cyclic fluid "
-              f"mesh, so a grain crossing the periodic cell would jump across the fluid; "
-              f"bound the scene with walls instead", flush=True)
-        from mpi4py import MPI   # only now: initMPI() has run (FoamCoupling is up)
-        MPI.COMM_WORLD.Abort(4)
+    couplings = [e for e in omega.engines if type(e).__name__ == "FoamCoupling"]
+    if not couplings:
+        return
+    if omega.periodic:
+        _refuse("O.periodic = True with FoamCoupling: scourFoam has no cyclic fluid mesh, so "
+                "a grain crossing the periodic cell would jump across the fluid; bound the "
+                "scene with walls instead")
+    if len(couplings[0].getIdList()) == 10 and _terminate_signal() == "ten":
+        _refuse("exactly 10 coupled grains: YADE 2023.02a's killMPI() sends 10 too, so the "
+                "fluid would take the first exchange for the end of the run; couple another "
+                "number of grains (or end the script with a negative count and set "
+                "coupling.terminate_signal = negative)")
 
 
 def main():

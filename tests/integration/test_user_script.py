@@ -116,7 +116,7 @@ MISTAKES = [
      ["periodic.py is refused: O.periodic = True with FoamCoupling", "walls"]),
     ("ten_grains", ("for i in range(3):\n    for j in range(3):\n        for k in range(3):",
                     "for i in range(2):\n    for j in range(1):\n        for k in range(5):"),
-     ["exactly 10 grains"]),
+     ["ten_grains.py is refused: exactly 10 coupled grains"]),
 ]
 
 
