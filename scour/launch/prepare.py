@@ -40,15 +40,7 @@ def check_out(run_dir, option: str = "--out") -> Path:
 
 def prepare(case: case_mod.Case, run_dir: Path) -> Path:
     """Write the run directory and mesh the fluid case."""
-    run_dir = check_out(run_dir)
-    if run_dir.exists() and any(run_dir.iterdir()):
-        # A previous run of ours: start clean, so no stale time or processor
-        # directories mix with the new run's.
-        for name in ("fluid", "yade"):
-            shutil.rmtree(run_dir / name, ignore_errors=True)
-        for log in run_dir.glob("log.*"):
-            log.unlink()
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir = fresh_run_dir(run_dir)
     case_mod.save_json(case, run_dir / "case.json")
     fluid = make_fluid(case, run_dir / "fluid", run_dir, coupled=not case.fluid_only)
     if case.scene.kind == "sand_bed":
@@ -56,6 +48,19 @@ def prepare(case: case_mod.Case, run_dir: Path) -> Path:
     if case.run.fluid_ranks > 1:
         decompose(fluid, run_dir)
     return fluid
+
+
+def fresh_run_dir(run_dir) -> Path:
+    """run_dir, checked (check_out) and made; a previous run of ours there loses its
+    fluid/, yade/ and logs, so no stale time or processor folders mix with the new run's."""
+    run_dir = check_out(run_dir)
+    if run_dir.exists() and any(run_dir.iterdir()):
+        for name in ("fluid", "yade"):
+            shutil.rmtree(run_dir / name, ignore_errors=True)
+        for log in run_dir.glob("log.*"):
+            log.unlink()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    return run_dir
 
 
 def make_fluid(case: case_mod.Case, fluid_dir: Path, log_dir: Path, coupled: bool = True) -> Path:

@@ -57,13 +57,7 @@ def prepare_run(case: case_mod.Case, fluid_src: Path | None, run_dir: Path) -> P
     """The run directory of a script run: case.json and fluid/, written from the case
     or copied from a fluid-case folder (never run in place: the solver writes its time
     folders into the case)."""
-    run_dir = prepare_mod.check_out(run_dir)
-    if run_dir.exists():
-        for name in ("fluid", "yade"):
-            shutil.rmtree(run_dir / name, ignore_errors=True)
-        for log in run_dir.glob("log.*"):
-            log.unlink()
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir = prepare_mod.fresh_run_dir(run_dir)
     case_mod.save_json(case, run_dir / CASE_FILE)
     fluid = run_dir / "fluid"
     if fluid_src is None:

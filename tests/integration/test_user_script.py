@@ -34,6 +34,15 @@ def _mean_vz(run_dir):
     return float(m.group(2)), float(m.group(3))
 
 
+def _edited_example(tmp_path, name, edit):
+    """A copy of the example with one mistake made: edit = (old text, new text)."""
+    text = EXAMPLE.read_text()
+    assert edit[0] in text, edit[0]
+    script = tmp_path / f"{name}.py"
+    script.write_text(text.replace(edit[0], edit[1], 1))
+    return script
+
+
 @pytest.fixture(scope="module")
 def fluid_dir(built, tmp_path_factory):
     out = tmp_path_factory.mktemp("user-script") / "box-fluid"
@@ -122,10 +131,7 @@ MISTAKES = [
 
 @pytest.mark.parametrize("name, edit, words", MISTAKES, ids=[m[0] for m in MISTAKES])
 def test_script_mistakes_get_a_message_naming_them(fluid_dir, tmp_path, name, edit, words):
-    text = EXAMPLE.read_text()
-    assert edit[0] in text, edit[0]
-    script = tmp_path / f"{name}.py"
-    script.write_text(text.replace(edit[0], edit[1], 1))
+    script = _edited_example(tmp_path, name, edit)
     r = _scour("yade", str(script), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"),
                "--set", "run.stall_timeout_s=10")
     assert r.returncode == 1, r.stdout[-2000:] + r.stderr[-2000:]
@@ -145,10 +151,7 @@ SURVIVED = [
 
 @pytest.mark.parametrize("name, edit, words", SURVIVED, ids=[m[0] for m in SURVIVED])
 def test_survived_mistakes_are_warned_of(fluid_dir, tmp_path, name, edit, words):
-    text = EXAMPLE.read_text()
-    assert edit[0] in text, edit[0]
-    script = tmp_path / f"{name}.py"
-    script.write_text(text.replace(edit[0], edit[1], 1))
+    script = _edited_example(tmp_path, name, edit)
     r = _scour("yade", str(script), "--fluid", str(fluid_dir), "--out", str(tmp_path / "run"))
     assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
     warned = [ln for ln in r.stdout.splitlines() if ln.startswith("[yade] WARNING")]
