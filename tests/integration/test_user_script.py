@@ -115,9 +115,11 @@ MISTAKES = [
     ("raises", ("O.run(STEPS, True)", "O.run(STEPS, True)\nraise ValueError('user bug')"),
      ["raised ValueError: user bug at raises.py line"]),
     ("no_kill", ("fluidCoupling.killMPI()", "pass"), ["ended without killMPI()"]),
-    ("no_init", ("initMPI()                  # first", "pass  # "), ["before initMPI()"]),
+    ("no_init", ("initMPI()                  # first", "pass  # "),
+     ["no_init.py is refused: FoamCoupling was used before initMPI()"]),
     ("mpi4py_first", ("initMPI()                  # first",
-                      "from mpi4py import MPI\ninitMPI()  # "), ["mpi4py was imported before"]),
+                      "from mpi4py import MPI\ninitMPI()  # "),
+     ["mpi4py_first.py is refused: mpi4py was imported before initMPI()"]),
     ("wall_id", ("fluidCoupling.setIdList(ids)", "fluidCoupling.setIdList([0] + ids[1:])"),
      ["not a sphere", "ids of spheres only"]),
     ("periodic", ("O.run(STEPS, True)", "O.periodic = True\nO.cell.hSize = Matrix3(0.02, 0, 0, "
