@@ -100,6 +100,9 @@ class Freezer:
         # no grain sleeps within this horizontal distance of the pile axis: the
         # scour hole, where the answer is, stays fully resolved
         self.awake_r = float(s.get("sleep_exclusion_radius_m", 0.0))
+        # and none in the wake band behind it (the downstream shear layers reach
+        # farther than the horseshoe vortex does ahead: docs/rigid-pile.md)
+        self.awake_wake = float(s.get("sleep_exclusion_wake_m", 0.0))
         self.pile_xy = sand_bed.pile_axis(case)
         self.slept = self.woke_from_sleep = self.woke_by_flow = 0
         # waking by the flow: hydrodynamic force change over submerged weight
@@ -336,8 +339,11 @@ class Freezer:
         return (*self._column(p[0], p[1]), int(math.floor(p[2] / self.h)))
 
     def _may_sleep(self, p):
-        """Outside scene.sleep_exclusion_radius_m of the pile axis."""
-        return sand_bed.off_pile_axis(self.pile_xy, p[0], p[1], self.awake_r)
+        """Outside scene.sleep_exclusion_radius_m of the pile axis, and outside the wake
+        band (scene.sleep_exclusion_wake_m downstream, as wide as that circle)."""
+        dx, dy = p[0] - self.pile_xy[0], p[1] - self.pile_xy[1]
+        in_wake = 0.0 <= dx <= self.awake_wake and abs(dy) < self.awake_r
+        return not in_wake and sand_bed.off_pile_axis(self.pile_xy, p[0], p[1], self.awake_r)
 
     def _make_dynamic(self, b):
         """A frozen or sleeping grain moves again: the moving bit, not the static one.

@@ -171,6 +171,11 @@ class Scene(Section):
                                          doc="sand_bed: no grain within this horizontal "
                                              "distance of the pile axis sleeps (the scour "
                                              "hole stays resolved)")
+    sleep_exclusion_wake_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                       doc="sand_bed: nor does any grain sleep in the pile's "
+                                           "wake: downstream of the axis up to this distance, "
+                                           "within sleep_exclusion_radius_m of the centreline "
+                                           "(0: the circle alone)")
     sleep_at_release: bool = si("", False,
                                 doc="sand_bed: at the end of the spin-up every grain outside "
                                     "sleep_exclusion_radius_m starts asleep (the settled bed is "

@@ -114,3 +114,29 @@ def test_a_delayed_sleep_lets_the_released_bed_move_first(built, tmp_path):
         & (g0["z_m"][k0] > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"])
     # asleep from the release (the shipped case) most of these never move at all
     assert np.mean(move[far] > 0.0) > 0.5, np.mean(move[far] > 0.0)
+
+
+def test_no_grain_sleeps_in_the_wake_band(built, tmp_path):
+    """scene.sleep_exclusion_wake_m: the band downstream of the axis (as wide as the
+    sleep circle) stays awake; ahead of the axis, outside the circle, the bed sleeps."""
+    out = tmp_path / "run"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    r = subprocess.run([sys.executable, "-m", "scour", "run", "scour-paper-tiny", "--out",
+                        str(out), "--set", "scene.sleep_exclusion_wake_m=0.008"],
+                       cwd=ROOT, env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    c = _case(out)
+    g0 = read_grains(out / "yade" / "grains" / "0.csv")
+    g1 = read_grains(out / "yade" / "grains" / f"{c['run']['end_time_s']:g}.csv")
+    i0 = {int(i): k for k, i in enumerate(g0["id"])}
+    k0 = np.array([i0[int(i)] for i in g1["id"]])
+    move = np.hypot(g1["x_m"] - g0["x_m"][k0], g1["z_m"] - g0["z_m"][k0])
+    x, z = g0["x_m"][k0], g0["z_m"][k0]
+    R, xp = c["scene"]["sleep_exclusion_radius_m"], c["pile"]["x_m"]
+    surface = z > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"]
+    wake = surface & (x > xp + R + 4 * c["grains"]["diameter_m"]) & (x < xp + 0.008)
+    r_axis = np.hypot(x - xp, g0["y_m"][k0] - 0.5 * c["domain"]["max_m"][1])
+    ahead = surface & (x < xp) & (r_axis > R + 2 * c["grains"]["diameter_m"])
+    assert wake.sum() > 50 and ahead.sum() > 20
+    assert np.mean(move[wake] > 0.0) > 0.5, np.mean(move[wake] > 0.0)
+    assert np.mean(move[ahead] == 0.0) > 0.3, np.mean(move[ahead] == 0.0)
