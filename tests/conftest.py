@@ -41,3 +41,15 @@ def run_case(built, tmp_path):
         run_mod.launch(c, d, echo=False)
         return d
     return _run
+
+
+def pytest_collection_modifyitems(config, items):
+    """tests/cluster/ installs slurm-wlm and starts SLURM daemons as root: it runs only
+    when a -m expression names it (`make test-cluster`: -m cluster), never from a bare
+    `pytest tests`."""
+    if "cluster" in (config.getoption("markexpr") or ""):
+        return
+    dropped = [i for i in items if i.get_closest_marker("cluster")]
+    if dropped:
+        config.hook.pytest_deselected(items=dropped)
+        items[:] = [i for i in items if not i.get_closest_marker("cluster")]

@@ -27,10 +27,27 @@ def cores_per_run(case) -> int:
     return case.run.fluid_ranks + int(getattr(case.run, "yade_threads", 1))
 
 
+def sweep_cores() -> int:
+    """The cores a sweep fills: SCOUR_SWEEP_CORES if set, else the machine's. Set above
+    the machine's, it oversubscribes on purpose: the concurrency test runs 2 tiny runs at
+    once on a 2-core machine (tests/integration/test_sweep.py), which the clamp below
+    would otherwise reduce to 1."""
+    v = os.environ.get("SCOUR_SWEEP_CORES", "").strip()
+    if not v:
+        return os.cpu_count() or 1
+    try:
+        n = int(v)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise Err(f"SCOUR_SWEEP_CORES = {v!r}: must be an integer >= 1")
+    return n
+
+
 def fit_concurrency(study: Study, wanted: int | None, echo=print) -> int:
     """Runs at a time such that (fluid ranks + YADE threads) x runs <= cores. A coupled
     run keeps its YADE process and its fluid ranks on a core each (MPI waits spin)."""
-    cores = os.cpu_count() or 1
+    cores = sweep_cores()
     per = max(cores_per_run(r.case) for r in study.runs)
     n = wanted or study.concurrency
     fit = max(1, cores // per)

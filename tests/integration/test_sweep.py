@@ -5,6 +5,8 @@
    leave the first run alone (same metrics.json, one attempt), resume the second from
    its checkpoint, and aggregate both (results.csv, bed profiles, plots).
 2. A run that fails records its error in its row and does not stop the sweep.
+3. Two runs at a time (--concurrency 2) give the results of one at a time.
+(The same study as a SLURM job array: tests/cluster/, `make test-cluster`.)
 """
 import csv
 import json
@@ -19,6 +21,7 @@ import pytest
 
 from conftest import ROOT
 from figure_checks import TAB_BLUE, assert_figure_png
+from sweep_checks import assert_same_results, scour_env, sweep_cmd
 
 STUDY = """
 [study]
@@ -143,3 +146,33 @@ def test_failed_run_records_its_error_and_the_sweep_goes_on(built, tmp_path, cap
     assert csv_rows[1]["status"] == "finished" and float(csv_rows[1]["scour_depth_end_m"]) > 0
     printed = capsys.readouterr().out
     assert "FAILED r000" in printed and "1 failed" in printed
+
+
+def _stamp(rdir, key):
+    return time.mktime(time.strptime(
+        json.loads((rdir / "sweep_status.json").read_text())[key], "%Y-%m-%dT%H:%M:%S"))
+
+
+def test_two_runs_at_a_time_give_the_serial_results(built, tmp_path):
+    """cases/studies/scour-tiny-2run (0.1 s each) one at a time, then two at a time.
+    Each tiny run wants 2 cores (1 fluid rank + YADE), so on a 2-core machine the sweep
+    would clamp --concurrency 2 to 1: SCOUR_SWEEP_CORES=4 lets it oversubscribe."""
+    walls = {}
+    for name, args, extra in (("serial", (), {}),
+                              ("conc2", ("--concurrency", "2"), {"SCOUR_SWEEP_CORES": "4"})):
+        t0 = time.time()
+        r = subprocess.run(sweep_cmd("scour-tiny-2run", tmp_path / name, *args), cwd=ROOT,
+                           env=scour_env(ROOT, **extra), capture_output=True, text=True,
+                           timeout=1200)
+        walls[name] = time.time() - t0
+        assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+        assert f"{args[1] if args else 1} at a time" in r.stdout, r.stdout[-2000:]
+    runs = sorted((tmp_path / "conc2" / "runs").iterdir())
+    assert len(runs) == 2
+    # the two runs did overlap: each started before the other ended
+    assert _stamp(runs[1], "started") < _stamp(runs[0], "ended")
+    assert _stamp(runs[0], "started") < _stamp(runs[1], "ended")
+    compared = assert_same_results(tmp_path / "serial", tmp_path / "conc2")
+    print(f"serial {walls['serial']:.0f} s, two at a time {walls['conc2']:.0f} s; "
+          f"{len(compared)} columns equal")
+    assert not _leftovers(tmp_path)

@@ -148,8 +148,17 @@ def test_run_directory_of_other_parameters_is_not_reused(tmp_path):
 def test_concurrency_fits_the_cores(tmp_path, monkeypatch):
     p = _toml(tmp_path, BASE + 'concurrency = 4\n[vary]\n"scene.seed" = [1, 2, 3, 4]\n')
     st = spec.load_study(p)
+    monkeypatch.delenv("SCOUR_SWEEP_CORES", raising=False)
     monkeypatch.setattr(sweep.os, "cpu_count", lambda: 2)
     assert sweep.fit_concurrency(st, None, echo=lambda s: None) == 1   # 1 rank + 1 YADE
+    # SCOUR_SWEEP_CORES counts more cores than the machine has: oversubscribe on purpose
+    monkeypatch.setenv("SCOUR_SWEEP_CORES", "4")
+    assert sweep.fit_concurrency(st, 2, echo=lambda s: None) == 2
+    for bad in ("0", "two"):
+        monkeypatch.setenv("SCOUR_SWEEP_CORES", bad)
+        with pytest.raises(case_mod.CaseError, match="SCOUR_SWEEP_CORES"):
+            sweep.fit_concurrency(st, 2, echo=lambda s: None)
+    monkeypatch.delenv("SCOUR_SWEEP_CORES")
     monkeypatch.setattr(sweep.os, "cpu_count", lambda: 8)
     assert sweep.fit_concurrency(st, None, echo=lambda s: None) == 4
     assert sweep.fit_concurrency(st, 2, echo=lambda s: None) == 2
