@@ -10,6 +10,7 @@ from pathlib import Path
 
 from scour import case as case_mod
 from scour.case import describe
+from scour.core import disk_full
 from scour.core.errors import RunError
 from scour.core.paths import resolve_case
 
@@ -35,19 +36,29 @@ def cmd_check(args) -> int:
 
 def cmd_run(args) -> int:
     from scour.launch import finish, prepare, resume, run
-    if args.resume:
-        out = Path(args.resume)
-        rec = resume.resume(out)
-        c = case_mod.load(out / "case.json")
-    else:
-        if not args.case:
-            raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
-        c = _load(args)
-        out = prepare.check_out(args.out if args.out else (
-            Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}"))
-        _say(describe.launch_lines(c, out))
-        rec = run.launch(c, out)
-    _say(finish.finish(c, out, rec))
+    out = None
+    try:
+        if args.resume:
+            out = Path(args.resume)
+            rec = resume.resume(out)
+            c = case_mod.load(out / "case.json")
+        else:
+            if not args.case:
+                raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
+            c = _load(args)
+            out = prepare.check_out(args.out if args.out else (
+                Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}"))
+            _say(describe.launch_lines(c, out))
+            rec = run.launch(c, out)
+        _say(finish.finish(c, out, rec))
+    except OSError as e:
+        # a write of the CLI's own (run.json, the bed files, metrics.json) on a full disk
+        if out is None or not disk_full.is_enospc(e):
+            raise
+        from scour.launch.failures import resume_advice
+        raise RunError(f"disk full (ENOSPC): cannot write {disk_full.path_of(e, out)} "
+                       f"({disk_full.mb_free(out)} free now); "
+                       f"{resume_advice(Path(out).resolve())}") from None
     return 0
 
 
@@ -214,6 +225,10 @@ def main(argv=None) -> int:
     except Exception as e:     # a bug, not bad input: still one line, the traceback on request
         if debug:
             raise
+        if disk_full.is_enospc(e):     # not a bug: a full disk, said as such
+            print(f"scour: disk full (ENOSPC): cannot write {disk_full.path_of(e, '?')}; free "
+                  f"space there and run the command again", file=sys.stderr)
+            return 1
         print(f"scour: internal error {type(e).__name__}: {_one_line(e)}; rerun with --debug "
               f"for the traceback", file=sys.stderr)
         return 1

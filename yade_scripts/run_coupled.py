@@ -11,6 +11,7 @@ The case comes from the resolved JSON named by $SCOUR_CASE (YADE's argparse eats
 command-line options). Output goes to $SCOUR_RUN_DIR/yade/. Wall time: seconds for
 the test cases; the DEM dominates for beds (see docs/).
 """
+import functools
 import json
 import math
 import os
@@ -31,6 +32,7 @@ from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up alre
 import engines  # noqa: E402
 from scour.core.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
 from scour.core import checkpoint_files  # noqa: E402
+from scour.core import disk_full  # noqa: E402
 from scour.core import lifeline  # noqa: E402
 
 lifeline.die_with_parent()    # with mpiexec: a killed `scour run` leaves no DEM running
@@ -47,6 +49,59 @@ state = {"lost": set(), "traj": None, "t_coupling": 0.0}
 
 def log(msg):
     print(f"[yade] {msg}", flush=True)
+
+
+def say_disk_full(e):
+    """One line the CLI turns into its message (launch/failures.py): the file that
+    could not be written and the checkpoint a resume would start from."""
+    if state.get("disk_full_said"):
+        return
+    state["disk_full_said"] = True
+    ck = checkpoint_files.newest_resumable(os.path.join(OUT, "checkpoints"))
+    log(f"ERROR {disk_full.LINE_MARK}{disk_full.path_of(e, OUT)}; {disk_full.mb_free(OUT)} "
+        f"free; last complete checkpoint: {ck or 'none (no checkpoint written yet)'}")
+
+
+def stops_on_full_disk(fn):
+    """For the engine functions that write: a full disk is said in one line before
+    the error ends the run (the MPI job is aborted in __main__)."""
+    @functools.wraps(fn)
+    def wrapped(*args, **kw):
+        try:
+            return fn(*args, **kw)
+        except BaseException as e:
+            if disk_full.is_enospc(e):
+                say_disk_full(e)
+            raise
+    return wrapped
+
+
+def _remove(path):
+    try:
+        os.remove(path)
+    except OSError:
+        pass
+
+
+def save_scene(tmp):
+    """O.save(tmp). On a full disk YADE's save may raise a stream error with no errno,
+    or cut the file short without raising; either way the disk is left (nearly)
+    full, so a save that leaves it so is not trusted: tmp is removed (its space
+    freed, the checkpoints before it untouched) and an ENOSPC OSError raised."""
+    try:
+        O.save(tmp)
+        full = disk_full.is_full(tmp)
+    except Exception as e:
+        free = disk_full.free_bytes(tmp)
+        full = disk_full.is_full(tmp) or disk_full.is_enospc(e)
+        _remove(tmp)
+        if full:
+            raise disk_full.error(tmp) from e
+        log(f"WARNING saving {tmp} failed with {free} bytes free: {e}")
+        raise
+    if full:
+        _remove(tmp)
+        raise disk_full.error(tmp)
 
 
 def inside_fluid(pos, margin=0.0):
@@ -85,15 +140,20 @@ def guard():
                            "in YADE 2023.02a; use coupling.terminate_signal = 'negative'")
 
 
+@stops_on_full_disk
 def monitor():
     """After the exchange: record the probe grains (single-sphere scenes)."""
     if state["traj"] is None:
         return
     t = O.time - state["t_coupling"]
-    for b in state["probes"]:
-        s = O.bodies[b].state
-        state["traj"].write(f"{t!r},{b},{s.pos[0]!r},{s.pos[1]!r},{s.pos[2]!r},"
-                            f"{s.vel[0]!r},{s.vel[1]!r},{s.vel[2]!r}\n")
+    try:
+        for b in state["probes"]:
+            s = O.bodies[b].state
+            state["traj"].write(f"{t!r},{b},{s.pos[0]!r},{s.pos[1]!r},{s.pos[2]!r},"
+                                f"{s.vel[0]!r},{s.vel[1]!r},{s.vel[2]!r}\n")
+    except OSError as e:
+        e.filename = e.filename or state["traj"].name    # a file's write names no file
+        raise
 
 
 def progress():
@@ -128,6 +188,7 @@ def bed_scour_now():
     return bed_mod.scour_depth_now(CASE, a[:, 0], a[:, 1], a[:, 2], a[:, 3])
 
 
+@stops_on_full_disk
 def checkpoint():
     """First engine of exchange iterations at the fluid's write times: save the DEM
     scene and the run's counters (atomically), so `scour run --resume` continues
@@ -143,16 +204,24 @@ def checkpoint():
     os.makedirs(d, exist_ok=True)
     name = f"{round(t, 6):g}"
     tmp = os.path.join(d, f".{name}.tmp{checkpoint_files.SCENE_EXT}")
-    O.save(tmp)
-    os.replace(tmp, os.path.join(d, name + checkpoint_files.SCENE_EXT))
+    scene_path = os.path.join(d, name + checkpoint_files.SCENE_EXT)
+    save_scene(tmp)
+    os.replace(tmp, scene_path)
     b = state["bed"]
-    write_json(os.path.join(d, f"{name}.json"), {
-        "t_s": t, "iter": O.iter, "iter0": state["iter0"], "t_coupling": state["t_coupling"],
-        "ids": list(fcp.getIdList()), "held": state.get("held", []),
-        "release_iter": state.get("release_iter"), "sleep_iter": state.get("sleep_iter"),
-        "initial": b.initial,
-        "removed": b.removed, "lost": b.lost, "lost_ids": b.lost_ids,
-        "asleep": sorted(state["freezer"].asleep) if state.get("freezer") else []})
+    try:
+        write_json(os.path.join(d, f"{name}.json"), {
+            "t_s": t, "iter": O.iter, "iter0": state["iter0"],
+            "t_coupling": state["t_coupling"],
+            "ids": list(fcp.getIdList()), "held": state.get("held", []),
+            "release_iter": state.get("release_iter"), "sleep_iter": state.get("sleep_iter"),
+            "initial": b.initial,
+            "removed": b.removed, "lost": b.lost, "lost_ids": b.lost_ids,
+            "asleep": sorted(state["freezer"].asleep) if state.get("freezer") else []})
+    except BaseException:
+        # a scene without its counters is no checkpoint (the resume needs both): it
+        # goes, so its space is free and the newest checkpoint whole is the last one
+        _remove(scene_path)
+        raise
     # keep the two newest checkpoints
     olds = sorted((f for f in os.listdir(d) if f.endswith(".json")),
                   key=lambda f: float(f[:-5]))[:-2]
@@ -275,6 +344,7 @@ def start_freezing():
         f"every {freezing.WAKE_EVERY_EXCHANGES} exchanges")
 
 
+@stops_on_full_disk
 def snapshot():
     """Every run.write_interval_s: the bed's grains, the grain balance."""
     # label by the exchange the grains belong to (the run's last DEM step is one
@@ -290,7 +360,9 @@ def snapshot():
         from postproc import bed as bed_mod
         bed_mod.export_bed(os.environ["SCOUR_RUN_DIR"], formats="csv", times="last",
                            history=False)    # the whole history at the end
-    except Exception as e:  # post-processing must not stop the run
+    except Exception as e:  # post-processing must not stop the run, but a full disk does
+        if disk_full.is_enospc(e):
+            raise
         log(f"WARNING bed export at t = {t:.5g} s failed: {e}")
 
 
@@ -425,8 +497,10 @@ def main():
 if __name__ == "__main__":
     try:
         fc = main()
-    except BaseException:
+    except BaseException as e:
         traceback.print_exc()
+        if disk_full.is_enospc(e):
+            say_disk_full(e)
         log("ERROR: the YADE side failed; aborting the MPI job so the fluid does not wait")
         sys.stdout.flush()
         MPI.COMM_WORLD.Abort(3)

@@ -12,7 +12,16 @@ from pathlib import Path
 def write_text(path, text: str) -> None:
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(text)
+    try:
+        tmp.write_text(text)
+    except BaseException:
+        # a failed write (a full disk: ENOSPC) leaves no partial temporary file to
+        # hold space or be mistaken for output; the previous file is untouched
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+        raise
     os.replace(tmp, path)
 
 

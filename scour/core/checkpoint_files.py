@@ -43,3 +43,10 @@ def newest(directory):
     """Path of the newest complete checkpoint scene, or None."""
     n = names(directory)
     return scene_file(directory, n[-1]) if n else None
+
+
+def newest_resumable(directory):
+    """Path of the newest scene that has its <t>.json beside it (what `scour run
+    --resume` can use on YADE's side), or None."""
+    n = [t for t in names(directory) if os.path.exists(os.path.join(directory, t + ".json"))]
+    return scene_file(directory, n[-1]) if n else None

@@ -7,9 +7,11 @@ import re
 import time
 from pathlib import Path
 
-from scour.core import checkpoint_files
+from scour import case as case_mod
+from scour.core import checkpoint_files, disk_full
 
 from .processes import Proc
+from .resume_point import resume_point
 
 _DEATH = re.compile(r"rank (\d+) with PID (\d+) on node \S+ (exited on signal (\d+)|"
                     r"exited with status (\d+)|returned a non-zero exit code)")
@@ -39,7 +41,47 @@ def blowup(output: str, run_dir: Path) -> str:
     return f"{what}; {last}"
 
 
-def explain_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
+_YADE_FULL = re.compile(r"\[yade\] ERROR " + re.escape(disk_full.LINE_MARK)
+                        + r"(.+?); (?:[\d.]+ MB|\?) free")
+
+
+def full_disk(output: str, run_dir: Path, seen_full: bool = False, log_error=None) -> str:
+    """The message of a run stopped by a full disk (one line: ENOSPC, the file that
+    could not be written, the checkpoint to resume from), or '' if it was not one.
+
+    Evidence, best first: YADE's DISK FULL line (it names its file), the launcher's
+    own failed log write, "No space left on device" in the output, the launcher
+    having seen the file system full while the job ran, or full now."""
+    m = _YADE_FULL.search(output)
+    if m:
+        what = f"YADE could not write {m.group(1)}"
+    elif log_error is not None and disk_full.is_enospc(log_error):
+        what = f"could not write {disk_full.path_of(log_error, run_dir)}"
+    elif "No space left on device" in output or seen_full or disk_full.is_full(run_dir):
+        what = f"the file system of {run_dir} filled up"
+    else:
+        return ""
+    return (f"disk full (ENOSPC): {what} ({disk_full.mb_free(run_dir)} free now); the job "
+            f"was stopped; {resume_advice(run_dir)}")
+
+
+def resume_advice(run_dir: Path) -> str:
+    """What to do after a full disk stopped a sand-bed run in run_dir."""
+    try:
+        yname, fname, t = resume_point(run_dir)
+    except case_mod.CaseError:
+        return "no complete checkpoint was written before it: free space, then run it again"
+    scene = checkpoint_files.scene_file(run_dir / "yade" / "checkpoints", yname)
+    return (f"the last complete checkpoint, t = {t:g} s ({Path(scene).relative_to(run_dir)} "
+            f"and fluid/{fname}), is intact: free space there, then `scour run --resume "
+            f"{run_dir}` continues from it")
+
+
+def explain_failure(rc: int, output: str, run_dir: Path, stalled: bool, seen_full=False,
+                    log_error=None) -> str:
+    full = full_disk(output, run_dir, seen_full, log_error)
+    if full:
+        return full
     blown = blowup(output, run_dir)
     if blown:
         return blown + f". Logs: {run_dir}/log.yade, {run_dir}/log.scourFoam.*"
@@ -72,7 +114,12 @@ def explain_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
         f". Logs: {run_dir}/log.yade, {run_dir}/log.scourFoam.*"
 
 
-def explain_fluid_failure(rc: int, output: str, run_dir: Path, stalled: bool) -> str:
+def explain_fluid_failure(rc: int, output: str, run_dir: Path, stalled: bool, seen_full=False,
+                          log_error=None) -> str:
+    if full_disk(output, run_dir, seen_full, log_error):
+        # a fluid-only run writes no checkpoints: the resume part does not apply
+        return (f"disk full (ENOSPC): the file system of {run_dir} filled up "
+                f"({disk_full.mb_free(run_dir)} free now); free space, then run it again")
     blown = blowup(output, run_dir)
     if blown:
         return blown.split("; ")[0] + f". Log: {run_dir}/log.scourFoam"

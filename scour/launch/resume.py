@@ -9,66 +9,22 @@ from pathlib import Path
 
 from scour import case as case_mod
 from scour.core import checkpoint_files
+from scour.core.atomic import write_text
 from scour.core.paths import existing_run
 
+# re-exported: the tests and scour/study read them here
+from .resume_point import (FLUID_WRITE_MARKER, _times_in, fluid_times_written,  # noqa: F401
+                           resume_point)
 from .run import launch
 
 
-def _times_in(d: Path, probe: str) -> dict:
-    out = {}
-    if d.is_dir():
-        for p in d.iterdir():
-            try:
-                t = float(p.name)
-            except ValueError:
-                continue
-            if t > 0 and (p / probe).exists():
-                out[round(t, 9)] = p.name
-    return out
-
-
-FLUID_WRITE_MARKER = "write.complete"   # scourFoam writes it after a time's fields
-
-
-def fluid_times_written(fluid: Path) -> dict:
-    """{t: time name} of the fluid times written whole on every rank.
-
-    scourFoam puts FLUID_WRITE_MARKER into a time directory after all its fields,
-    so a time cut short by a kill is not offered for a restart. Runs from before
-    the marker (no time carries one) fall back to the times holding U."""
-    bases = sorted(fluid.glob("processor*")) or [fluid]
-    per_rank = [_times_in(b, FLUID_WRITE_MARKER) for b in bases]
-    if not any(per_rank):
-        per_rank = [_times_in(b, "U") for b in bases]
-    return {t: n for t, n in per_rank[0].items() if all(t in r for r in per_rank)}
-
-
-def resume_point(run_dir: Path) -> tuple:
-    """(time name, t) of the newest checkpoint both sides hold, or a CaseError."""
-    ck = {}
-    for f in (run_dir / "yade" / "checkpoints").glob("*.json"):
-        if checkpoint_files.scene_file(f.parent, f.name[:-5]):
-            ck[round(float(f.name[:-5]), 9)] = f.name[:-5]
-    ft = fluid_times_written(run_dir / "fluid")
-    common = sorted(set(ck) & set(ft))
-    if not common:
-        # nothing to continue from: refused before anything is launched (exit 2)
-        raise case_mod.CaseError(f"{run_dir}: no checkpoint held by both sides (YADE: "
-                                 f"{sorted(ck)}, fluid: {sorted(ft)}); start the run again")
-    t = common[-1]
-    return ck[t], ft[t], t
-
-
-def resume(run_dir: Path, echo=True) -> dict:
-    """Continue a killed sand-bed run from its newest consistent checkpoint."""
-    run_dir = existing_run(run_dir, "scour run --resume").resolve()
-    case = case_mod.load(run_dir / "case.json")
-    if case.scene.kind != "sand_bed":
-        raise case_mod.CaseError(f"{run_dir} is a {case.scene.kind!r} run: only a sand-bed run "
-                                 f"(scene.kind = 'sand_bed') writes checkpoints to resume from")
-    yname, fname, t = resume_point(run_dir)
+def drop_beyond(run_dir: Path, t: float) -> None:
+    """Remove what lies beyond t, on both sides: fluid times, grain snapshots and
+    DEM checkpoints. A DEM checkpoint beyond t whose fluid time was cut short
+    belongs to the killed run's history; kept, it could later pair with the
+    resumed run's own fluid time of the same name (a kill of the resumed run
+    between its fluid write and its DEM checkpoint), mixing two runs' states."""
     fluid = run_dir / "fluid"
-    # drop what lies beyond the checkpoint, on both sides
     for base in [fluid] + sorted(fluid.glob("processor*")):
         for name_t, name in _times_in(base, "").items():
             if name_t > t:
@@ -79,8 +35,34 @@ def resume(run_dir: Path, echo=True) -> dict:
                 f.unlink()
         except ValueError:
             pass
+    ck = run_dir / "yade" / "checkpoints"
+    for f in sorted(ck.iterdir()) if ck.is_dir() else []:
+        if f.name.startswith(".") or f.name.endswith(".tmp"):
+            f.unlink(missing_ok=True)   # a write the kill cut short (".<t>.tmp.yade")
+            continue
+        for ext in (".json",) + checkpoint_files.READ_EXTS:
+            if f.name.endswith(ext):
+                try:
+                    if float(f.name[:-len(ext)]) > t + 1e-9:
+                        f.unlink(missing_ok=True)
+                except ValueError:
+                    pass
+                break
+
+
+def resume(run_dir: Path, echo=True) -> dict:
+    """Continue a killed sand-bed run from its newest consistent checkpoint."""
+    run_dir = existing_run(run_dir, "scour run --resume").resolve()
+    case = case_mod.load(run_dir / "case.json")
+    if case.scene.kind != "sand_bed":
+        raise case_mod.CaseError(f"{run_dir} is a {case.scene.kind!r} run: only a sand-bed run "
+                                 f"(scene.kind = 'sand_bed') writes checkpoints to resume from")
+    yname, fname, t = resume_point(run_dir)
+    drop_beyond(run_dir, t)
+    fluid = run_dir / "fluid"
     ctrl = fluid / "system" / "controlDict"
-    ctrl.write_text(re.sub(r"startFrom\s+\w+;", "startFrom latestTime;", ctrl.read_text()))
+    # atomic: a resume killed here must leave a controlDict the next resume can read
+    write_text(ctrl, re.sub(r"startFrom\s+\w+;", "startFrom latestTime;", ctrl.read_text()))
     if echo:
         print(f"[scour] resuming {run_dir} at t = {t:g} s", flush=True)
     return launch(case, run_dir, echo=echo, resume_t=yname)

@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 
 from scour import case as case_mod
-from scour.core import lifeline
+from scour.core import disk_full, lifeline
 from scour.core.atomic import write_json
 from scour.core.errors import RunError
 from scour.core.paths import BUILD, ROOT, SYSTEM_PYTHON, YADE_SCRIPTS
@@ -34,6 +34,11 @@ YADE_SCRIPT = YADE_SCRIPTS / "run_coupled.py"
 
 
 FLUID_RANK = ROOT / "foam_coupling" / "run_fluid_rank.sh"
+# The run's file system seen full this long ends the job. OpenFOAM's writes fail
+# without a word and the solver runs on; YADE stops at its next write, and
+# meanwhile frees what its failed write took, so a disk that stays full is one
+# nobody else has noticed.
+DISK_FULL_GRACE_S = 5.0
 
 
 def mpiexec_command(case: case_mod.Case, run_dir: Path) -> list:
@@ -105,66 +110,125 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     lines: list = []
     repeats = {"not found in FOAM": 0}
     progress = _FluidProgress(case, echo and case.fluid_only)
+    log = _Log(run_dir / log_name)
 
     def pump():
-        with open(run_dir / log_name, "w") as log:
-            for line in proc.stdout:
-                log.write(line)
-                log.flush()
-                lines.append(line)
-                last[0] = time.time()
-                progress.see(line)
-                if "not found in FOAM" in line:
-                    # YADE repeats this on every exchange: show it once
-                    repeats["not found in FOAM"] += 1
-                    if repeats["not found in FOAM"] > 1:
-                        continue
-                if echo and (line.startswith("[yade]") or "WARNING" in line
-                             or "ERROR" in line or "Error" in line):
-                    print(line, end="", flush=True)
+        for line in proc.stdout:
+            log.write(line)
+            lines.append(line)
+            last[0] = time.time()
+            progress.see(line)
+            if "not found in FOAM" in line:
+                # YADE repeats this on every exchange: show it once
+                repeats["not found in FOAM"] += 1
+                if repeats["not found in FOAM"] > 1:
+                    continue
+            if echo and (line.startswith("[yade]") or "WARNING" in line
+                         or "ERROR" in line or "Error" in line):
+                print(line, end="", flush=True)
+        log.close()
 
     reader = threading.Thread(target=pump, daemon=True)
     reader.start()
-    stalled = False
+    stalled, full_since, seen_full, ended_full = False, None, False, False
     while proc.poll() is None:
         time.sleep(0.5)
         fluid_mtime = max((p.stat().st_mtime for p in run_dir.glob("log.scourFoam.*")),
                           default=0.0)
         quiet = time.time() - max(last[0], fluid_mtime)
+        if disk_full.is_full(run_dir):
+            seen_full = True
+            full_since = full_since or time.time()
+            if time.time() - full_since > DISK_FULL_GRACE_S:
+                _kill_job(proc.pid)
+                ended_full = True
+                break
+        else:
+            full_since = None
         if quiet > case.run.stall_timeout_s:
             stalled = _end_stalled(proc.pid, run_dir, log_name, last[0], case)
             break
     rc = proc.wait()
     reader.join(timeout=5)
     record.update(returncode=rc, wall_s=time.time() - t0)
-    write_json(run_dir / "run.json", record, default=str)
+    failed = rc != 0 or stalled or ended_full
+    try:
+        write_json(run_dir / "run.json", record, default=str)
+    except OSError as e:
+        # a full disk: the job's own failure is the news (and says so); a finished job
+        # whose record cannot be written is reported as the full disk it is
+        if not (failed and disk_full.is_enospc(e)):
+            raise
     if rc == 0 and not stalled and case.fluid_only and case.run.fluid_ranks > 1:
         run_tool(["reconstructPar", "-case", str(run_dir / "fluid")], run_dir,
                   run_dir / "log.reconstructPar", env)
-    if rc != 0 or stalled:
+    if failed:
+        full = dict(seen_full=seen_full, log_error=log.error)
         if case.fluid_only:
             raise RunError("fluid-only run failed: " + explain_fluid_failure(
-                rc, "".join(lines), run_dir, stalled))
-        raise RunError("run failed: " + explain_failure(rc, "".join(lines), run_dir, stalled))
+                rc, "".join(lines), run_dir, stalled, **full))
+        raise RunError("run failed: " + explain_failure(rc, "".join(lines), run_dir, stalled,
+                                                        **full))
+    if seen_full and echo:
+        print(f"[scour] WARNING the disk of {run_dir} was full for a moment during the run: "
+              "writes may have failed", flush=True)
     return record
+
+
+class _Log:
+    """The launcher's log of the job's output. A write that fails (a full disk) ends
+    the logging, not the reading: a reader that stopped would leave the job blocked on
+    a full pipe, and the stall watchdog would then call a full disk a hang."""
+
+    def __init__(self, path: Path):
+        self.error = None
+        try:
+            self.fh = open(path, "w")
+        except OSError as e:
+            self.fh, self.error = None, e
+
+    def write(self, line: str) -> None:
+        if self.fh is None:
+            return
+        try:
+            self.fh.write(line)
+            self.fh.flush()
+        except OSError as e:
+            self.error = e
+            self.close()
+
+    def close(self) -> None:
+        fh, self.fh = self.fh, None
+        if fh is not None:
+            try:
+                fh.close()       # closes the file even when its last flush fails
+            except OSError:
+                pass
+
+
+def _kill_job(root: int, procs: list | None = None) -> list:
+    """SIGKILL every process of the job; returns those still alive 5 s later.
+
+    mpiexec's process group does not hold the ranks (each has its own group), so every
+    process of the job is sent SIGKILL by PID too: a stopped rank would hold a SIGTERM
+    until continued, and a rank whose lifeline failed would outlive mpiexec."""
+    procs = processes.of_job(root) if procs is None else procs
+    try:
+        os.killpg(root, signal.SIGKILL)
+    except OSError:
+        pass
+    return processes.kill(procs)
 
 
 def _end_stalled(root: int, run_dir: Path, log_name: str, last_line: float,
                  case: case_mod.Case) -> str:
     """Kill a job that went quiet; returns the message naming the side that hung.
 
-    Its processes are read before the kill (a stopped one is in state T). mpiexec's
-    process group does not hold the ranks (each has its own group), so every process
-    of the job is sent SIGKILL by PID too: a stopped rank would hold a SIGTERM until
-    continued, and a rank whose lifeline failed would outlive mpiexec."""
+    Its processes are read before the kill (a stopped one is in state T)."""
     procs = processes.of_job(root)
     why = explain_stall(procs, run_dir, log_name, last_line, case.run.stall_timeout_s,
                         case.fluid_only)
-    try:
-        os.killpg(root, signal.SIGKILL)
-    except OSError:
-        pass
-    left = processes.kill(procs)
+    left = _kill_job(root, procs)
     if left:
         why += "; still alive 5 s after SIGKILL: " + ", ".join(
             f"PID {p.pid} ({p.state_words})" for p in left)

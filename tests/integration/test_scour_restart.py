@@ -6,42 +6,22 @@ tolerance, 0.05 d50 on every bed column, is a third of the bed surface's own
 column-to-column roughness (0.16 d50, docs/scour.md): the restart is exact up
 to the fluid fields' 17 written digits, so only round-off can separate the runs.
 """
+import json
 import os
 import signal
 import subprocess
-import sys
 import time
 
 import numpy as np
 import pytest
 
 from conftest import ROOT
+from run_control import live_processes_of as _live_processes_of
+from run_control import scour as _scour
+from run_control import z_bed as _z_bed
 from scour.launch import resume as run_mod
 
 OVERRIDES = ["--set", "run.end_time_s=0.2", "--set", "run.write_interval_s=0.05"]
-
-
-def _scour(*args):
-    return [sys.executable, "-m", "scour", *args]
-
-
-def _z_bed(run_dir, t="0.2"):
-    a = np.genfromtxt(run_dir / "bed" / f"z_bed_{t}.csv", delimiter=",", names=True)
-    return a["z_bed_m"]
-
-
-def _live_processes_of(run_dir):
-    """Command lines of the running (not zombie) processes that name run_dir."""
-    out = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            cmd = open(f"/proc/{pid}/cmdline", "rb").read().replace(b"\0", b" ").decode()
-            state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
-        except OSError:
-            continue
-        if str(run_dir) in cmd and state != "Z":
-            out.append(cmd)
-    return out
 
 
 # "release at the checkpoint": the spin-up ends on the checkpoint's iteration. The
@@ -88,7 +68,6 @@ def test_killed_and_resumed_run_ends_with_the_uninterrupted_bed(built, tmp_path,
     za, zb = _z_bed(ref), _z_bed(cut)
     assert za.shape == zb.shape
     assert np.nanmax(np.abs(za - zb)) <= 0.05 * d50, np.nanmax(np.abs(za - zb)) / d50
-    import json
     ma = json.loads((ref / "metrics.json").read_text())
     mb = json.loads((cut / "metrics.json").read_text())
     assert ma["grains_in_bed"] == mb["grains_in_bed"]
