@@ -48,12 +48,12 @@ def metrics(run_dir):
     return json.loads((run_dir / "metrics.json").read_text())
 
 
-def live_processes_of(run_dir):
-    """Command lines of the running (not zombie) processes of the job in run_dir: its
-    path in their command line (the CLI, mpiexec, the fluid ranks) or in their
-    SCOUR_RUN_DIR (the YADE rank, whose command line does not name it)."""
+def job_processes(run_dir):
+    """{PID: (state, command line)} of the live (not zombie) processes of the job in
+    run_dir: its path in their command line (the CLI, mpiexec, the fluid ranks) or in
+    their SCOUR_RUN_DIR (the YADE rank, whose command line does not name it)."""
     mark = f"SCOUR_RUN_DIR={run_dir}".encode()
-    out = []
+    out = {}
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
             cmd = open(f"/proc/{pid}/cmdline", "rb").read().replace(b"\0", b" ").decode()
@@ -62,8 +62,13 @@ def live_processes_of(run_dir):
         except OSError:
             continue
         if state != "Z" and (str(run_dir) in cmd or mark in environ):
-            out.append(cmd)
+            out[int(pid)] = (state, cmd)
     return out
+
+
+def live_processes_of(run_dir):
+    """Command lines of the live processes of the job in run_dir (job_processes)."""
+    return [cmd for _, cmd in job_processes(run_dir).values()]
 
 
 def kill(proc, run_dir, wait_s=10.0):

@@ -32,6 +32,27 @@ def _case(run):
     return json.loads((run / "case.json").read_text())
 
 
+def _run_tiny(tmp_path, *sets):
+    """scour-paper-tiny with these --set overrides; its run directory."""
+    out = tmp_path / "run"
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    args = [a for kv in sets for a in ("--set", kv)]
+    r = subprocess.run([sys.executable, "-m", "scour", "run", "scour-paper-tiny", "--out",
+                        str(out), *args], cwd=ROOT, env=env, capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    return out
+
+
+def _moves(out, c):
+    """(x, y, z at t = 0, distance moved in x-z by the end), grain by grain."""
+    g0 = read_grains(out / "yade" / "grains" / "0.csv")
+    g1 = read_grains(out / "yade" / "grains" / f"{c['run']['end_time_s']:g}.csv")
+    i0 = {int(i): k for k, i in enumerate(g0["id"])}
+    k0 = np.array([i0[int(i)] for i in g1["id"]])
+    x, y, z = g0["x_m"][k0], g0["y_m"][k0], g0["z_m"][k0]
+    return x, y, z, np.hypot(g1["x_m"] - x, g1["z_m"] - z)
+
+
 def test_the_bed_outside_the_radius_sleeps_and_stays_put(tiny_run):
     c = _case(tiny_run)
     log = (tiny_run / "log.yade").read_text()
@@ -90,12 +111,7 @@ def test_the_cost_record_covers_the_released_stretch(tiny_run):
 def test_a_delayed_sleep_lets_the_released_bed_move_first(built, tmp_path):
     """scene.sleep_delay_s: the bed is integrated for that long after the release, then
     falls asleep as at the release; the grains far from the pile moved meanwhile."""
-    out = tmp_path / "run"
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    r = subprocess.run([sys.executable, "-m", "scour", "run", "scour-paper-tiny", "--out",
-                        str(out), "--set", "scene.sleep_delay_s=0.004"],
-                       cwd=ROOT, env=env, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    out = _run_tiny(tmp_path, "scene.sleep_delay_s=0.004")
     log = (out / "log.yade").read_text()
     i_release = log.index("grains released")
     i_plan = log.index("the bed falls asleep at iteration")
@@ -104,14 +120,10 @@ def test_a_delayed_sleep_lets_the_released_bed_move_first(built, tmp_path):
     final = json.loads((out / "yade" / "final.json").read_text())["freezing"]
     assert final["asleep"] > 0
     c = _case(out)
-    g0 = read_grains(out / "yade" / "grains" / "0.csv")
-    g1 = read_grains(out / "yade" / "grains" / f"{c['run']['end_time_s']:g}.csv")
-    i0 = {int(i): k for k, i in enumerate(g0["id"])}
-    k0 = np.array([i0[int(i)] for i in g1["id"]])
-    move = np.hypot(g1["x_m"] - g0["x_m"][k0], g1["z_m"] - g0["z_m"][k0])
-    r_axis = np.hypot(g1["x_m"] - c["pile"]["x_m"], g1["y_m"] - 0.5 * c["domain"]["max_m"][1])
+    x, y, z, move = _moves(out, c)
+    r_axis = np.hypot(x - c["pile"]["x_m"], y - 0.5 * c["domain"]["max_m"][1])
     far = (r_axis > c["scene"]["sleep_exclusion_radius_m"] + 4 * c["grains"]["diameter_m"]) \
-        & (g0["z_m"][k0] > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"])
+        & (z > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"])
     # asleep from the release (the shipped case) most of these never move at all
     assert np.mean(move[far] > 0.0) > 0.5, np.mean(move[far] > 0.0)
 
@@ -119,23 +131,13 @@ def test_a_delayed_sleep_lets_the_released_bed_move_first(built, tmp_path):
 def test_no_grain_sleeps_in_the_wake_band(built, tmp_path):
     """scene.sleep_exclusion_wake_m: the band downstream of the axis (as wide as the
     sleep circle) stays awake; ahead of the axis, outside the circle, the bed sleeps."""
-    out = tmp_path / "run"
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
-    r = subprocess.run([sys.executable, "-m", "scour", "run", "scour-paper-tiny", "--out",
-                        str(out), "--set", "scene.sleep_exclusion_wake_m=0.008"],
-                       cwd=ROOT, env=env, capture_output=True, text=True)
-    assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
+    out = _run_tiny(tmp_path, "scene.sleep_exclusion_wake_m=0.008")
     c = _case(out)
-    g0 = read_grains(out / "yade" / "grains" / "0.csv")
-    g1 = read_grains(out / "yade" / "grains" / f"{c['run']['end_time_s']:g}.csv")
-    i0 = {int(i): k for k, i in enumerate(g0["id"])}
-    k0 = np.array([i0[int(i)] for i in g1["id"]])
-    move = np.hypot(g1["x_m"] - g0["x_m"][k0], g1["z_m"] - g0["z_m"][k0])
-    x, z = g0["x_m"][k0], g0["z_m"][k0]
+    x, y, z, move = _moves(out, c)
     R, xp = c["scene"]["sleep_exclusion_radius_m"], c["pile"]["x_m"]
     surface = z > c["scene"]["bed_thickness_m"] - c["scene"]["frozen_depth_m"]
     wake = surface & (x > xp + R + 4 * c["grains"]["diameter_m"]) & (x < xp + 0.008)
-    r_axis = np.hypot(x - xp, g0["y_m"][k0] - 0.5 * c["domain"]["max_m"][1])
+    r_axis = np.hypot(x - xp, y - 0.5 * c["domain"]["max_m"][1])
     ahead = surface & (x < xp) & (r_axis > R + 2 * c["grains"]["diameter_m"])
     assert wake.sum() > 50 and ahead.sum() > 20
     assert np.mean(move[wake] > 0.0) > 0.5, np.mean(move[wake] > 0.0)

@@ -12,6 +12,7 @@ import time
 import pytest
 
 from conftest import ROOT
+from run_control import job_processes
 
 STALL_S = 5          # the least run.stall_timeout_s allows (scour/case/sections.py)
 HANG_GUARD_S = 120   # only keeps a broken watchdog from hanging the test
@@ -32,27 +33,9 @@ def _start(out):
     pytest.fail("the coupled run did not start exchanging: " + p.communicate()[1][-2000:])
 
 
-def _job_processes(run_dir):
-    """{PID: (state, command line)} of the live (not zombie) processes of the job in
-    run_dir: its path in their command line (mpiexec, the fluid ranks) or in their
-    SCOUR_RUN_DIR (the YADE rank, whose command line does not name it)."""
-    mark = f"SCOUR_RUN_DIR={run_dir}".encode()
-    out = {}
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            cmd = open(f"/proc/{pid}/cmdline", "rb").read().replace(b"\0", b" ").decode()
-            state = open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[0]
-            env = open(f"/proc/{pid}/environ", "rb").read().split(b"\0")
-        except OSError:
-            continue
-        if state != "Z" and (str(run_dir) in cmd or mark in env):
-            out[int(pid)] = (state, cmd)
-    return out
-
-
 def _pid(run_dir, pattern):
     rx = re.compile(pattern)
-    found = [pid for pid, (_, cmd) in _job_processes(run_dir).items() if rx.search(cmd)]
+    found = [pid for pid, (_, cmd) in job_processes(run_dir).items() if rx.search(cmd)]
     if len(found) != 1:
         pytest.fail(f"{len(found)} processes of this job match {pattern}")
     return found[0]
@@ -74,10 +57,10 @@ def test_a_stopped_side_is_named_and_the_job_ends(built, tmp_path, victim, patte
         err = None
     # a stopped process ignores SIGTERM until continued: the watchdog must SIGKILL it
     t0 = time.time()
-    left = _job_processes(out)
+    left = job_processes(out)
     while left and time.time() - t0 < 5:
         time.sleep(0.1)
-        left = _job_processes(out)
+        left = job_processes(out)
     for q in left:                       # a failed test must not leave a stopped job behind
         os.kill(q, signal.SIGKILL)
     if err is None:
