@@ -24,6 +24,11 @@ def _load(args):
     return case_mod.load(resolve_case(args.case), over)
 
 
+def _default_out(name: str) -> Path:
+    """runs/<name>-<date>-<time>: a run directory of its own when --out is not given."""
+    return Path("runs") / f"{name}-{time.strftime('%Y%m%d-%H%M%S')}"
+
+
 def _say(lines) -> None:
     for line in lines:
         print(line, flush=True)
@@ -46,8 +51,7 @@ def cmd_run(args) -> int:
             if not args.case:
                 raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
             c = _load(args)
-            out = prepare.check_out(args.out if args.out else (
-                Path("runs") / f"{c.name}-{time.strftime('%Y%m%d-%H%M%S')}"))
+            out = prepare.check_out(args.out if args.out else _default_out(c.name))
             _say(describe.launch_lines(c, out))
             rec = run.launch(c, out)
         _say(finish.finish(c, out, rec))
@@ -81,20 +85,12 @@ def cmd_fluid_case(args) -> int:
 
 
 def cmd_yade(args) -> int:
-    from scour.launch import run, user_script
-    argv = user_script.script_argv(Path(args.script), args.script_args)
-    c = user_script.load_fluid(args.fluid, _fluid_overrides(args))
-    src = Path(args.fluid)
-    src = src if (src / user_script.CASE_FILE).exists() and not (src / "case.toml").exists() \
-        else None
-    out = Path(args.out) if args.out else (
-        Path("runs") / f"{Path(args.script).stem}-{time.strftime('%Y%m%d-%H%M%S')}")
-    user_script.prepare_run(c, src, out)
-    print(f"[yade] {args.script} : scourFoam on {c.n_cells} cells, K = {c.run.fluid_ranks} "
-          f"-> {out}", flush=True)
-    rec = run.launch(c, out, prepared=True, yade_argv=argv)
-    from scour.launch import script_mistakes
-    for w in script_mistakes.warnings(out, args.script):
+    from scour.launch import user_script
+    out = Path(args.out) if args.out else _default_out(Path(args.script).stem)
+    rec, warnings = user_script.run_script(Path(args.script), args.script_args, args.fluid,
+                                           _fluid_overrides(args), out,
+                                           echo=lambda m: print(m, flush=True))
+    for w in warnings:
         print(f"[yade] WARNING {w}", flush=True)
     print(f"[yade] done: rc {rec['returncode']}, wall {rec['wall_s']:.1f} s; logs "
           f"{out}/log.yade, {out}/log.scourFoam.*", flush=True)

@@ -30,7 +30,7 @@ initMPI()                     # the one collective split YADE takes part in (col
 from mpi4py import MPI        # noqa: E402  only after initMPI(): MPI is up already
 
 import engines  # noqa: E402
-from scour.core.atomic import write_json  # noqa: E402  ($PYTHONPATH holds the repo root)
+from scour.core.atomic import remove_quietly, write_json  # noqa: E402  (repo root on path)
 from scour.core import checkpoint_files  # noqa: E402
 from scour.core import disk_full  # noqa: E402
 from scour.core import lifeline  # noqa: E402
@@ -76,13 +76,6 @@ def stops_on_full_disk(fn):
     return wrapped
 
 
-def _remove(path):
-    try:
-        os.remove(path)
-    except OSError:
-        pass
-
-
 def save_scene(tmp):
     """O.save(tmp). On a full disk YADE's save may raise a stream error with no errno,
     or cut the file short without raising; either way the disk is left (nearly)
@@ -94,13 +87,13 @@ def save_scene(tmp):
     except Exception as e:
         free = disk_full.free_bytes(tmp)
         full = disk_full.is_full(tmp) or disk_full.is_enospc(e)
-        _remove(tmp)
+        remove_quietly(tmp)
         if full:
             raise disk_full.error(tmp) from e
         log(f"WARNING saving {tmp} failed with {free} bytes free: {e}")
         raise
     if full:
-        _remove(tmp)
+        remove_quietly(tmp)
         raise disk_full.error(tmp)
 
 
@@ -220,17 +213,14 @@ def checkpoint():
     except BaseException:
         # a scene without its counters is no checkpoint (the resume needs both): it
         # goes, so its space is free and the newest checkpoint whole is the last one
-        _remove(scene_path)
+        remove_quietly(scene_path)
         raise
     # keep the two newest checkpoints
     olds = sorted((f for f in os.listdir(d) if f.endswith(".json")),
                   key=lambda f: float(f[:-5]))[:-2]
     for f in olds:
         for ext in (".json",) + checkpoint_files.READ_EXTS:
-            try:
-                os.remove(os.path.join(d, f[:-5] + ext))
-            except OSError:
-                pass
+            remove_quietly(os.path.join(d, f[:-5] + ext))
     log(f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}{checkpoint_files.SCENE_EXT}")
 
 

@@ -741,16 +741,12 @@ def add_bed(case, mat, grains):
     coupled, frozen = [], []
     for x, y, z, r in grains:
         b = sphere((x, y, z), r, material=mat)
-        if z < z_base:
+        base = z < z_base
+        if base or (z + r < z_freeze and off_pile_axis(axis, x, y, r_ex)):
             b.dynamic = False
             b.groupMask = 1 | STATIC_MASK
-            coupled.append(O.bodies.append(b))
-        elif z + r < z_freeze and off_pile_axis(axis, x, y, r_ex):
-            b.dynamic = False
-            b.groupMask = 1 | STATIC_MASK
-            frozen.append(O.bodies.append(b))
-        else:
-            coupled.append(O.bodies.append(b))
+        # the base is static but not frozen: no freezer ever wakes it
+        (frozen if not b.dynamic and not base else coupled).append(O.bodies.append(b))
     return coupled, frozen
 
 

@@ -17,13 +17,18 @@ def write_text(path, text: str) -> None:
     except BaseException:
         # a failed write (a full disk: ENOSPC) leaves no partial temporary file to
         # hold space or be mistaken for output; the previous file is untouched
-        try:
-            tmp.unlink()
-        except OSError:
-            pass
+        remove_quietly(tmp)
         raise
     os.replace(tmp, path)
 
 
 def write_json(path, data, **kw) -> None:
     write_text(path, json.dumps(data, indent=2, **kw))
+
+
+def remove_quietly(path) -> None:
+    """Remove path if it is there; a file already gone (or not removable) is no error."""
+    try:
+        os.remove(path)
+    except OSError:
+        pass

@@ -30,12 +30,21 @@ FLUID_DEFAULTS = ["scene.kind=none", "coupling.terminate_signal=ten"]
 CASE_FILE = "case.json"
 
 
+def fluid_case_dir(case_ref: str) -> Path | None:
+    """case_ref as a folder that `scour fluid-case` wrote (case.json, no case.toml), or
+    None (a case name, folder or TOML)."""
+    p = Path(case_ref)
+    if p.is_dir() and (p / CASE_FILE).exists() and not (p / "case.toml").exists():
+        return p
+    return None
+
+
 def load_fluid(case_ref: str, overrides=()) -> case_mod.Case:
     """A case for the fluid side alone: a case name, folder or TOML, or a folder that
     `scour fluid-case` wrote (its case.json)."""
-    p = Path(case_ref)
-    if p.is_dir() and (p / CASE_FILE).exists() and not (p / "case.toml").exists():
-        return case_mod.load(p / CASE_FILE, list(overrides))
+    d = fluid_case_dir(case_ref)
+    if d is not None:
+        return case_mod.load(d / CASE_FILE, list(overrides))
     return case_mod.load(resolve_case(case_ref), FLUID_DEFAULTS + list(overrides))
 
 
@@ -70,6 +79,19 @@ def prepare_run(case: case_mod.Case, fluid_src: Path | None, run_dir: Path) -> P
         render_foam.write_decomposition(fluid, case.run.fluid_ranks)
         prepare_mod.decompose(fluid, run_dir)
     return fluid
+
+
+def run_script(script: Path, args, fluid_ref: str, overrides, run_dir: Path, echo=print):
+    """`scour yade`: the script against the fluid of fluid_ref in run_dir, to the end;
+    (run.json's record, warnings of mistakes the run survived). Raises RunError."""
+    from . import run, script_mistakes
+    argv = script_argv(script, args)
+    case = load_fluid(fluid_ref, overrides)
+    prepare_run(case, fluid_case_dir(fluid_ref), run_dir)
+    echo(f"[yade] {script} : scourFoam on {case.n_cells} cells, K = {case.run.fluid_ranks} "
+         f"-> {run_dir}")
+    rec = run.launch(case, run_dir, prepared=True, yade_argv=argv)
+    return rec, script_mistakes.warnings(run_dir, script)
 
 
 GUARD = YADE_SCRIPTS / "script_guard.py"
