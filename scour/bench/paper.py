@@ -168,7 +168,8 @@ ACCURACY_CASE = "scour-paper-tiny"
 ACCURACY_SEEDS = (1, 2, 3, 4)
 ACCURACY_SEEDS_MAX = 20
 NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false",
-            "scene.sleep_delay_s=0", "scene.frozen_exclusion_radius_m=0"]
+            "scene.sleep_delay_s=0", "scene.frozen_exclusion_radius_m=0",
+            "scene.sleep_exclusion_wake_m=0"]
 # the bed's metrics (metrics.json, the whole bed within 3 D of the pile), then the same
 # change within the sleep exclusion radius (where every grain above the frozen layer
 # moves in both runs) and outside it (where the skips put the bed to sleep)

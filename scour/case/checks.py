@@ -44,6 +44,13 @@ def check(case) -> None:
         raise CaseError(f"scene.sleep_delay_s = {case.scene.sleep_delay_s:g} s delays the "
                         f"bed's sleep at the release, but scene.sleep_at_release = false: set "
                         f"sleep_at_release = true or sleep_delay_s = 0")
+    if case.scene.sleep_exclusion_wake_m > 0 and not (case.scene.sleep_move_d50 > 0 and
+                                                      case.scene.sleep_exclusion_radius_m > 0):
+        raise CaseError(f"scene.sleep_exclusion_wake_m = {case.scene.sleep_exclusion_wake_m:g} m "
+                        f"keeps a band behind the pile awake, as wide as the sleep circle, but "
+                        f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} and "
+                        f"sleep_exclusion_radius_m = {case.scene.sleep_exclusion_radius_m:g} m: "
+                        f"both must be > 0, or sleep_exclusion_wake_m = 0")
     if case.scene.sleep_at_release and case.scene.sleep_move_d50 <= 0:
         raise CaseError("scene.sleep_at_release = true puts the bed to sleep at the release, "
                         "but scene.sleep_move_d50 = 0 has no sleep rules to wake it by: set "

@@ -50,8 +50,12 @@ def load_fluid(case_ref: str, overrides=()) -> case_mod.Case:
 
 def fluid_case(case: case_mod.Case, out: Path) -> Path:
     """`scour fluid-case`: the OpenFOAM case of `case` in out (logs there too)."""
-    # a file, a folder under a file, a non-empty folder without case.json: refused
+    # a file, a folder under a file, a non-empty folder without case.json: refused; and
+    # a run directory (it has case.json too, and would be wiped below)
     out = prepare_mod.check_out(out)
+    if (out / "run.json").exists() or (out / "fluid").is_dir():
+        raise case_mod.CaseError(f"--out {out} is a run directory, not a fluid case: choose "
+                                 f"another --out (scour fluid-case replaces the folder)")
     if out.exists():
         shutil.rmtree(out)
     out.mkdir(parents=True)

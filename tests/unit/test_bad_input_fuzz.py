@@ -401,6 +401,11 @@ def test_wrong_paths_every_command(calls, tmp_path):
     for key in ("missing", "empty"):
         refused(calls, ["yade", d[key], "--fluid", "stokes_settling"], name="paths")
     refused(calls, ["fluid-case", "stokes_settling", "--out", d["file"]], name="paths")
+    run_json = d["box-run"] / "run.json"
+    run_json.write_text("{}")
+    refused(calls, ["fluid-case", "stokes_settling", "--out", d["box-run"]], "run directory",
+            name="paths")
+    assert run_json.exists()          # refused before anything was removed
     refused(calls, ["export-bed", d["bed-run"], "--format", "gif"], "gif", name="paths")
     for argv in (["check", "no-such-case"], ["run", "no-such-case"], ["run"],
                  ["run", "stokes_settling", "--out", d["file"]],

@@ -96,3 +96,14 @@ def test_fixed_base_leaves_a_free_bed_on_top():
     with pytest.raises(case_mod.CaseError):
         case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.fixed_base_m=-1e-4"])
     assert case_mod.load(ROOT / "cases" / "scour-paper-tiny").scene.fixed_base_m == 2.7e-4
+
+
+def test_wake_band_needs_the_sleep_rules_and_a_circle():
+    for over in (["scene.sleep_exclusion_wake_m=0.008", "scene.sleep_move_d50=0",
+                  "scene.sleep_at_release=false"],
+                 ["scene.sleep_exclusion_wake_m=0.008", "scene.sleep_exclusion_radius_m=0"]):
+        with pytest.raises(case_mod.CaseError) as e:
+            case_mod.load(ROOT / "cases" / "scour-paper-tiny", over)
+        assert "scene.sleep_exclusion_wake_m = 0.008 m" in str(e.value), str(e.value)
+    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_wake_m=0.008"])
+    assert c.scene.sleep_exclusion_wake_m == 0.008
