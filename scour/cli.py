@@ -139,6 +139,8 @@ def cmd_bench(args) -> int:
         from scour.bench import paper as bench
     elif args.pareto:
         from scour.bench import pareto as bench
+    elif args.tolerances:
+        from scour.bench import tolerance as bench
     else:
         from scour.bench import settling as bench
     return bench.command(args)
@@ -236,7 +238,7 @@ def main(argv=None) -> int:
                    help="profile/exchange: override a case value (repeatable)")
     b.add_argument("--grains", help="exchange: grain counts, comma-separated "
                                     "(default 1000,10000,100000)")
-    b.add_argument("--case", help="settling: E1, E3, E4 or all (default: E4 and E1); "
+    b.add_argument("--case", help="settling: E1, E2, E3, E4 or all (default: E4 and E1); "
                                   "stability: the base case (default settling_cloud, shrunk)")
     b.add_argument("--quick", action="store_true",
                    help="stability: the short sweep (a few minutes) instead of the full one")
@@ -251,6 +253,9 @@ def main(argv=None) -> int:
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s "
                                                   "(scour: every run's end, default 2.5)")
     b.add_argument("--only", help="scour: settings to run again, comma-separated")
+    b.add_argument("--tolerances", action="store_true",
+                   help="settling: the fluid solver's stopping rules against the trajectory "
+                        "(--case, default E4 and E1), each against the tightest")
     b.add_argument("--accuracy", action="store_true",
                    help="paper: the skips against full runs on scour-paper-tiny, --seeds seeds")
     b.add_argument("--seeds", type=int, default=4,

@@ -325,6 +325,10 @@ build_pstream() {
 #    foam_coupling/applications/*/. wmake is incremental: a rerun is quick.
 # ---------------------------------------------------------------------------
 _wmake_in() {  # DIR TARGET LOG (the caller sends the output to LOG)
+    # a library's lnInclude/ is made once by wmake: link headers added since
+    if [ "$2" = libso ] && [ -d "$1/lnInclude" ]; then
+        ( cd "$1" && wmakeLnInclude -u . )
+    fi
     ( cd "$1" && FOAM_APPBIN="$FOAM_USER_APPBIN" wmake -j"$NPROCS" $2 ) && return
     # A header the sources no longer include (a renamed or removed stage file)
     # stays in wmake's .dep files: "No rule to make target". Start that

@@ -52,7 +52,8 @@ DPMFOAM = "/usr/bin/DPMFoam"
 CSV_COLUMNS = ["solver", "case", "cells", "dt_s", "coupling_interval", "wall_s",
                "plateau_rel_error", "gap_rms_error_d"]
 DEFAULT_CASES = ("E4", "E1")
-ALL_CASES = ("E1", "E3", "E4")
+# E2 has no digitised trajectory: its gap RMS is "-", its plateau is scored
+ALL_CASES = ("E1", "E2", "E3", "E4")
 
 # The paper's variant (Nguyen-Thi et al.): 300 mm box, 30 x 30 x 5 mm cells, dt 1e-4 s;
 # the sphere on the box axis, its bottom 120 mm above the floor as in the experiment.
@@ -384,12 +385,19 @@ def figure(rows: list, path: Path) -> None:
     plt.close(fig)
 
 
+def case_names(which: str | None) -> tuple:
+    """--case: None for E4 and E1, a case, or all; anything else is refused."""
+    if which not in (None, *ALL_CASES, "all"):
+        raise CaseError(f"bench settling --case {which!r}: one of {', '.join(ALL_CASES)}, all")
+    return DEFAULT_CASES if which is None else (ALL_CASES if which == "all" else (which,))
+
+
 def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool = False,
          end_time: float | None = None) -> list:
     """Run the bench; returns its rows. which: E1/E3/E4/all, or None for E4 and E1.
     paper_box / fine_mesh: the paper's 300 mm box, or 5 mm cells, instead of the default
     settings; end_time caps the simulated time of every run."""
-    names = DEFAULT_CASES if which is None else (ALL_CASES if which == "all" else (which,))
+    names = case_names(which)
     settings_fn = (paper_settings if paper_box else
                    finer_mesh_settings if fine_mesh else default_settings)
     extra = cap_overrides(end_time)
@@ -421,9 +429,8 @@ def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool 
 
 
 def command(args) -> int:
-    """`scour bench settling [--case E1|E3|E4|all]`: 1 if a run failed."""
-    if args.case not in (None, "E1", "E3", "E4", "all"):
-        raise CaseError(f"bench settling --case {args.case!r}: one of E1, E3, E4, all")
+    """`scour bench settling [--case E1|E2|E3|E4|all]`: 1 if a run failed."""
+    case_names(args.case)
     out = Path(args.out or f"runs/bench-{args.what}")
     rows = main(args.case, out, paper_box=args.paper_box, fine_mesh=args.fine_mesh,
                 end_time=args.end_time)

@@ -25,6 +25,22 @@ class Fluid(Section):
                          doc="convection scheme of the coupled (volume-averaged) momentum "
                              "equation: limitedLinear (TVD, bounded), linear (central, "
                              "no numerical diffusion) or upwind (first order, for checks)")
+    # The linear solvers' stopping rules (OpenFOAM's normalised residuals). The
+    # defaults come from a tolerance study on the ten Cate cases (docs/performance.md,
+    # "Solver tolerances"); the K = 1 against K = 2 identity checks set them tighter.
+    pressure_solver: str = si("", "GAMG", choices=("GAMG", "PCG"),
+                              doc="pressure solver: GAMG (multigrid) or PCG "
+                                  "(conjugate gradients, DIC preconditioner)")
+    pressure_tolerance: float = si("1", 1e-7, lo=0.0, hi=1e-2, lo_open=True,
+                                   doc="pressure solver (GAMG): normalised residual at "
+                                       "which the last PISO corrector stops")
+    pressure_rel_tol: float = si("1", 0.01, lo=0.0, hi=0.5,
+                                 doc="pressure solver: the correctors before the last stop "
+                                     "at this fraction of their initial residual (0: all "
+                                     "run to pressure_tolerance)")
+    velocity_tolerance: float = si("1", 1e-8, lo=0.0, hi=1e-2, lo_open=True,
+                                   doc="momentum (and k, omega) solver: normalised residual "
+                                       "at which it stops")
 
     @property
     def nu_m2_s(self) -> float:
@@ -259,6 +275,11 @@ class Coupling(Section):
                                   "at the range; 'none' leaves it to the mesh")
     history_length: int = si("1", 4000, lo=1, hi=10000000,
                              doc="exchanges of force history kept per grain ('history')")
+    history_exact_blocks: int = si("1", 32, lo=1, hi=10000000,
+                                   doc="the history's blocks of each length before two "
+                                       "merge (older exchanges are summed in longer "
+                                       "blocks: O(log N) per exchange); above "
+                                       "history_length every exchange stays apart (exact)")
     rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
     force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
                              doc="YADE FoamCoupling isGaussianInterp False/True")

@@ -151,27 +151,27 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "snGradSchemes": {"default": "corrected"},
         "wallDist": {"method": "meshWave"},
     })
-    if dom.kind == "box":
-        # Tight tolerances: K = 1 and K = 2 fluid ranks must agree to 1e-6.
-        p_solver = {"solver": "GAMG", "smoother": "DICGaussSeidel", "tolerance": 1e-11,
-                    "relTol": 0}
-        p_final = p_solver
-        u_solver = {"solver": "smoothSolver", "smoother": "symGaussSeidel",
-                    "tolerance": 1e-13, "relTol": 0}
-    else:
-        # Channel flow: tolerances well below the discretisation error, the last
-        # PISO corrector converged fully (continuity), the others to 1 %.
-        p_solver = {"solver": "GAMG", "smoother": "GaussSeidel", "tolerance": 1e-7,
-                    "relTol": 0.01}
-        p_final = dict(p_solver, relTol=0)
-        u_solver = {"solver": "smoothSolver", "smoother": "symGaussSeidel",
-                    "tolerance": 1e-8, "relTol": 0}
+    # Stopping rules from the case ([fluid]): the last PISO corrector converges to
+    # pressure_tolerance (continuity), the others to pressure_rel_tol of their start.
+    # The smoothers are the ones each domain kind was validated with.
+    fl = case.fluid
+    p_solver = ({"solver": "PCG", "preconditioner": "DIC"} if fl.pressure_solver == "PCG"
+                else {"solver": "GAMG",
+                      "smoother": "DICGaussSeidel" if dom.kind == "box" else "GaussSeidel"})
+    p_solver.update(tolerance=fl.pressure_tolerance, relTol=fl.pressure_rel_tol)
+    p_final = dict(p_solver, relTol=0)
+    u_solver = {"solver": "smoothSolver", "smoother": "symGaussSeidel",
+                "tolerance": fl.velocity_tolerance, "relTol": 0}
     _write(fluid_dir / "system/fvSolution", {
         "solvers": {"p": p_solver, "pFinal": p_final, "U": u_solver, "UFinal": u_solver,
                     "k": u_solver, "kFinal": u_solver, "omega": u_solver,
                     "omegaFinal": u_solver},
         "PISO": {"nCorrectors": 2, "nNonOrthogonalCorrectors": 0,
                  "pRefCell": 0, "pRefValue": 0, "momentumPredictor": "yes"},
+        # The same gradient is asked for several times while its field stands
+        # (the convection limiter, the laplacian's correction, the stress term,
+        # the fluid sampling): computed once, kept until the field changes
+        "cache": {"grad(U)": "", "grad(p)": ""},
     })
     write_decomposition(fluid_dir, run.fluid_ranks)
 
@@ -203,7 +203,8 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
                        "epsMin": repr(c.eps_min)},
             "sampling": {"velocity": c.velocity_sampling},
             "undisturbed": {"correction": c.undisturbed_correction,
-                            "length": c.history_length},
+                            "length": c.history_length,
+                            "exactBlocks": c.history_exact_blocks},
             "history": {"model": c.history_force},
             "wall": wall,
             "forces": {"pressure": "true" if c.pressure_force else "false",

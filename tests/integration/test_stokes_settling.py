@@ -5,12 +5,15 @@ import numpy as np
 import pytest
 
 from postproc import readers
+from scour.bench import tolerance
 
 # 144 tau_p; the grain's own wake is removed by its force history. It starts
 # 5 um above the processor boundary of the K = 2 decomposition (z = 0), so its
 # kernel spans both ranks and its owner changes from world rank 2 to 1.
+# The solvers converged to round-off (the tolerance study's tight setting), so that the
+# two decompositions can agree to 1e-6: the default stopping rules leave 1e-7 residuals.
 OVERRIDES = ["run.end_time_s=0.02", "run.write_interval_s=0.002",
-             "scene.centre_m=[0.0, 0.0, 5e-6]"]
+             "scene.centre_m=[0.0, 0.0, 5e-6]"] + tolerance.overrides(tolerance.TIGHT)
 
 
 @pytest.fixture(scope="module")

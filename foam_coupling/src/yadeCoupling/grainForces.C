@@ -104,7 +104,7 @@ void Foam::yade::grainForces::compute
         if (history_->active())
         {
             slip_[i] = wU;
-            Fhist = history_->force(history.pastSlip(i), wU, d, nu, rho, dt);
+            Fhist = history_->force(history.past(i), wU, d, nu, rho, dt);
         }
         if (pressureForce_)
         {

@@ -8,7 +8,6 @@
 #include "undisturbedHistory.H"
 #include "couplingEntries.H"
 #include "mathematicalConstants.H"
-#include "SubList.H"
 
 using Foam::constant::mathematical::pi;
 
@@ -23,6 +22,7 @@ Foam::yade::undisturbedHistory::undisturbedHistory
 :
     correction_(correction::none),
     length_(label(boundedEntry(dict, "length", 1, 1e7, false, false))),
+    exactBlocks_(label(dict.getOrDefault<scalar>("exactBlocks", 32))),
     rhoF_(rhoF),
     nu_(nu)
 {
@@ -74,29 +74,32 @@ Foam::vector Foam::yade::undisturbedHistory::selfVelocity
 ) const
 {
     // The fluid took -F_m over each past step m (m = 0: the latest) at x_m;
-    // its Gaussian-averaged response at the grain now, summed (midpoint lags).
-    const DynamicList<vector>& h = force_[i];
-    const DynamicList<vector>& hx = at_[i];
+    // its Gaussian-averaged response at the grain now, summed (midpoint lags),
+    // a block of n steps at its mean position and mean lag
+    const DynamicList<historyBlock>& h = past_[i];
     const scalar nu = nu_;
     const scalar sig2 = sqr(sigma);
-    const label M = h.size();
+    label age = 0;                // steps newer than the block
     vector u(Zero);
-    for (label m = 0; m < M; ++m)
+    for (label k = h.size() - 1; k >= 0; --k)
     {
-        const label k = M - 1 - m;
-        const scalar s2 = 2*(sig2 + nu*(m + 0.5)*dt);
-        u += impulseResponse(x - hx[k], s2, -h[k]);
+        const historyBlock& b = h[k];
+        const scalar s2 = 2*(sig2 + nu*(age + 0.5*b.n)*dt);
+        u += impulseResponse(x - b.meanAt(), s2, -b.forceSum);
+        age += b.n;
     }
     u *= dt/rhoF_;
-    if (M > 0 && truncated_[i])
+    if (age > 0 && truncated_[i])
     {
         // Forces older than the kept ones, taken as the oldest: the r = 0
         // tail integral, attenuated by the oldest force's offset.
+        const label M = age;
+        const vector F0 = h[0].meanForce();
         const scalar s2 = 2*(sig2 + nu*M*dt);
-        const vector r0 = impulseResponse(Zero, s2, -h[0]);
-        const vector rx = impulseResponse(x - hx[0], s2, -h[0]);
+        const vector r0 = impulseResponse(Zero, s2, -F0);
+        const vector rx = impulseResponse(x - h[0].meanAt(), s2, -F0);
         const scalar atten = mag(r0) > VSMALL ? min(mag(rx)/mag(r0), 1.0) : 0;
-        u += atten*(2.0/3.0)/rhoF_*pow(4*pi, -1.5)*2/nu/sqrt(sig2 + nu*M*dt)*(-h[0]);
+        u += atten*(2.0/3.0)/rhoF_*pow(4*pi, -1.5)*2/nu/sqrt(sig2 + nu*M*dt)*(-F0);
     }
     return u;
 }
@@ -114,7 +117,7 @@ void Foam::yade::undisturbedHistory::match
     // last one if it sits where j's velocity took it. insertBodyId appends and
     // eraseId shifts later entries down one, so j in {i, i+1, i-1} is tried.
     const label n = grains.size();
-    List<DynamicList<vector>> force(n), at(n), slip(n);
+    List<DynamicList<historyBlock>> past(n);
     boolList trunc(n, false);
     for (label i = 0; i < n; ++i)
     {
@@ -125,17 +128,13 @@ void Foam::yade::undisturbedHistory::match
             if (j >= 0 && j < prevPos_.size()
              && mag(x - prevPos_[j] - dt*prevVel_[j]) < tol)
             {
-                force[i].transfer(force_[j]);
-                at[i].transfer(at_[j]);
-                slip[i].transfer(slip_[j]);
+                past[i].transfer(past_[j]);
                 trunc[i] = truncated_[j];
                 break;
             }
         }
     }
-    force_.transfer(force);
-    at_.transfer(at);
-    slip_.transfer(slip);
+    past_.transfer(past);
     truncated_.transfer(trunc);
 }
 
@@ -191,23 +190,24 @@ void Foam::yade::undisturbedHistory::record
     {
         prevPos_[i] = grains.position(i);
         prevVel_[i] = grains.velocity(i);
-        DynamicList<vector>& h = force_[i];
-        DynamicList<vector>& hx = at_[i];
-        DynamicList<vector>& hw = slip_[i];
-        h.append(coupledForce[i]);
-        hx.append(prevPos_[i]);
-        hw.append(slip[i]);
-        if (h.size() >= 2*length_)
+        DynamicList<historyBlock>& h = past_[i];
+        appendExchange(h, coupledForce[i], prevPos_[i], slip[i], exactBlocks_);
+        // Keep at least length_ exchanges; older whole blocks go (the tail
+        // term stands for them)
+        label kept = nExchanges(h);
+        label drop = 0;
+        while (drop < h.size() - 1 && kept - h[drop].n >= length_)
         {
-            // Drop the oldest half at once: amortised O(1) per exchange
-            // (copied out first: the sub-list points into h itself)
-            const label start = h.size() - length_;
-            const List<vector> newest(SubList<vector>(h, length_, start));
-            const List<vector> newestX(SubList<vector>(hx, length_, start));
-            const List<vector> newestW(SubList<vector>(hw, length_, start));
-            h = newest;
-            hx = newestX;
-            hw = newestW;
+            kept -= h[drop].n;
+            ++drop;
+        }
+        if (drop > 0)
+        {
+            for (label k = 0; k + drop < h.size(); ++k)
+            {
+                h[k] = h[k + drop];
+            }
+            h.setSize(h.size() - drop);
             truncated_[i] = true;
         }
     }

@@ -28,10 +28,16 @@ Description
     exchange, which the history force integrates. YADE sends no ids: a
     grain's history follows it to its new record index by position.
 
+    The past is kept in blocks that lengthen with age (historyBlocks.H), so
+    both sums cost O(log N) terms per exchange, not O(N).
+
     Settings: the sub-dictionary undisturbed of couplingProperties
         correction     none | steady | history
         length         exchanges kept per grain (the older ones are
-                       represented by the oldest, as a tail)
+                       represented by the oldest block, as a tail)
+        exactBlocks    blocks of each length before two merge (optional,
+                       default 32; a value above length keeps every
+                       exchange apart, the exact sums)
 
 SourceFiles
     undisturbedHistory.C
@@ -46,6 +52,7 @@ SourceFiles
 #include "scalarList.H"
 #include "point.H"
 #include "yadeExchange.H"
+#include "historyBlocks.H"
 
 namespace Foam
 {
@@ -67,14 +74,13 @@ private:
 
         correction correction_;
         label length_;
+        label exactBlocks_;
         scalar rhoF_;
         scalar nu_;
 
-        //- Past coupled forces per grain, oldest first, where each acted,
-        //  and the undisturbed slip u - v of that exchange (m/s)
-        List<DynamicList<vector>> force_;
-        List<DynamicList<vector>> at_;
-        List<DynamicList<vector>> slip_;
+        //- Each grain's past coupled forces, where each acted, and the
+        //  undisturbed slip u - v of each exchange (m/s), oldest first
+        List<DynamicList<historyBlock>> past_;
         boolList truncated_;
 
         //- Last exchange's positions and velocities (to follow the grains)
@@ -129,8 +135,8 @@ public:
             const vectorList& slip
         );
 
-        //- Grain i's past undisturbed slips, oldest first
-        const DynamicList<vector>& pastSlip(label i) const { return slip_[i]; }
+        //- Grain i's past exchanges, oldest first
+        const DynamicList<historyBlock>& past(label i) const { return past_[i]; }
 };
 
 } // End namespace yade

@@ -16,7 +16,9 @@ Description
     The integral is a sum over past steps of the slip change times the
     kernel integrated over the step: Basset's part exactly (sqrt(t)
     integrals), times the Mei-Adrian / Basset kernel ratio at the step's
-    middle.
+    middle. An older block of n steps (historyBlocks.H) takes its slip change
+    as spread evenly over them: its Basset integral over the whole block,
+    times the ratio at the block's middle.
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,7 +51,7 @@ public:
 
     vector force
     (
-        const UList<vector>& pastSlip,
+        const UList<historyBlock>& past,
         const vector& slip,
         const scalar d,
         const scalar nu,
@@ -58,27 +60,29 @@ public:
     ) const override
     {
         const scalar pi = constant::mathematical::pi;
-        const label M = pastSlip.size();
         const scalar w = mag(slip);
         const scalar fH = 0.75 + 0.105*w*d/nu;
         const scalar basset = d/(2*sqrt(pi*nu));    // K(t) = basset/sqrt(t), Re -> 0
 
         vector F(Zero);
-        vector newer = slip;
-        for (label m = 0; m < M; ++m)
+        vector newer = slip;          // the slip just after the block
+        label age = 0;                // steps newer than the block
+        for (label k = past.size() - 1; k >= 0; --k)
         {
-            // change of slip over the step that ended m steps ago
-            const vector older = pastSlip[M - 1 - m];
-            const vector dw = newer - older;
-            newer = older;
-            const scalar ta = m*dt, tb = (m + 1)*dt, tm = (m + 0.5)*dt;
+            const historyBlock& b = past[k];
+            // change of slip over the block's steps, which ended age steps ago
+            const vector dw = newer - b.slipFirst;
+            newer = b.slipFirst;
+            const scalar ta = age*dt, tb = (age + b.n)*dt, tm = 0.5*(ta + tb);
+            age += b.n;
             const scalar KB = basset/sqrt(tm);
             const scalar KMA = 1/sqr
             (
                 pow(4*pi*nu*tm/sqr(d), 0.25)
               + sqrt(pi*pow3(w)*sqr(tm)/(d*nu*pow3(fH)))
             );
-            F += dw*(KMA/KB)*basset*2*(sqrt(tb) - sqrt(ta))/dt;
+            // (dw/n per step; the steps' Basset integrals add up to the block's)
+            F += (dw/scalar(b.n))*(KMA/KB)*basset*2*(sqrt(tb) - sqrt(ta))/dt;
         }
         return 3*pi*rho*nu*d*F;
     }

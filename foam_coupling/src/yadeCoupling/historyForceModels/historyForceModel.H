@@ -29,6 +29,7 @@ SourceFiles
 #include "autoPtr.H"
 #include "vector.H"
 #include "UList.H"
+#include "historyBlocks.H"
 
 namespace Foam
 {
@@ -70,10 +71,10 @@ public:
         virtual bool active() const = 0;
 
         //- F_B (N) on a grain of diameter d (m) with the undisturbed slip
-        //  now and its past slips (oldest first, one per exchange of dt s)
+        //  now and its past exchanges of dt s (oldest first, in blocks)
         virtual vector force
         (
-            const UList<vector>& pastSlip,
+            const UList<historyBlock>& past,
             const vector& slip,
             const scalar d,
             const scalar nu,

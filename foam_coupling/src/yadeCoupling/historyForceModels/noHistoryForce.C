@@ -39,7 +39,7 @@ public:
 
     vector force
     (
-        const UList<vector>&,
+        const UList<historyBlock>&,
         const vector&,
         const scalar,
         const scalar,
