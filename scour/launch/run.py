@@ -141,7 +141,12 @@ def launch(case: case_mod.Case, run_dir: Path, echo=True, resume_t=None,
     reader.start()
     stalled, full_since, seen_full, ended_full = False, None, False, False
     while proc.poll() is None:
-        time.sleep(0.5)
+        try:
+            # back at once when the job ends (a sleep here added up to 0.5 s a run)
+            proc.wait(timeout=0.5)
+            break
+        except subprocess.TimeoutExpired:
+            pass
         fluid_mtime = max((p.stat().st_mtime for p in run_dir.glob("log.scourFoam.*")),
                           default=0.0)
         quiet = time.time() - max(last[0], fluid_mtime)

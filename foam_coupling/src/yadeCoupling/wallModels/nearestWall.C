@@ -31,7 +31,8 @@ Foam::yade::nearestWall::nearestWall(const fvMesh& mesh)
     (
         new indexedOctree<treeDataFace>
         (
-            treeDataFace(false, mesh, labelList(faces)),
+            // face bounding boxes cached: each query tests many of them
+            treeDataFace(true, mesh, labelList(faces)),
             bb, 8, 10, 3.0
         )
     );
