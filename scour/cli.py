@@ -253,6 +253,10 @@ def main(argv=None) -> int:
     b.add_argument("--end-time", type=float, help="cap the simulated time of every run, s "
                                                   "(scour: every run's end, default 2.5)")
     b.add_argument("--only", help="scour: settings to run again, comma-separated")
+    b.add_argument("--repeat", type=int,
+                   help="settling: run the paired settings (both solvers, same mesh and dt) "
+                        "this many times in rounds and keep each one's shortest wall time "
+                        "(default 1)")
     b.add_argument("--tolerances", action="store_true",
                    help="settling: the fluid solver's stopping rules against the trajectory "
                         "(--case, default E4 and E1), each against the tightest")

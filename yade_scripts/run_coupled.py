@@ -20,6 +20,7 @@ import time
 import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import quick_import  # noqa: E402,F401  (before YADE: its start-up without IPython)
 from yadeimport import O, FoamCoupling, initMPI  # noqa: E402  (YADE via yade-double)
 
 CASE = json.load(open(os.environ["SCOUR_CASE"]))
@@ -109,6 +110,8 @@ def guard():
     A grain within one diameter outside stays coupled: the fluid finds it
     nowhere and returns no force (MPI_PROC_NULL owner, protocol spec 3.4).
     """
+    if state.get("idle") is not None:
+        state["idle"].before_exchange()
     if state.get("bed") is not None:
         # A pass over every grain in Python: 3 us a grain, 7 % of the demo's wall
         # time when run every exchange. A grain that left the box meanwhile only
@@ -393,6 +396,9 @@ def main():
     fcp.setNumParticles(len(ids))
     fcp.setIdList(ids)
     fcp.isGaussianInterp = (C["force_exchange"] == "gaussianSum")
+    if C.get("yade_idle_sleep_fraction", 0.0) > 0:
+        import idle_sleep
+        state["idle"] = idle_sleep.YadeIdleSleep(C["yade_idle_sleep_fraction"], fcp)
     O.engines = engines.coupled_engines(CASE, fcp, "guard()", "monitor()",
                                         CASE["run"]["progress_interval_s"])
     if CASE["scene"]["kind"] == "sand_bed":
@@ -463,7 +469,8 @@ def main():
     O.run(state["iter0"] + n_steps * N + 1 - O.iter, True)
     import yade_timing
     yade_timing.write(os.path.join(OUT, "timing.json"), time.perf_counter() - state["t_loop"],
-                      time.time() - T0, at_release=state.get("at_release"))
+                      time.time() - T0, at_release=state.get("at_release"),
+                      slept_s=state["idle"].slept_s if state.get("idle") else 0.0)
     progress()
     if state["traj"] is not None:
         state["traj"].close()

@@ -42,7 +42,10 @@ def peak_rss_kib():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 
 
-def write(path, loop_wall_s, process_wall_s, at_release=None):
+def write(path, loop_wall_s, process_wall_s, at_release=None, slept_s=0.0):
+    """slept_s: YADE's sleep ahead of the exchanges (idle_sleep), inside the guard's
+    clock: part of its wait for the fluid."""
     write_json(path, {"loop_wall_s": loop_wall_s, "process_wall_s": process_wall_s,
                       "iterations": O.iter, "threads": O.numThreads, "engines": engines(),
-                      "peak_rss_kib": peak_rss_kib(), "at_release": at_release})
+                      "peak_rss_kib": peak_rss_kib(), "at_release": at_release,
+                      "yade_slept_s": slept_s})

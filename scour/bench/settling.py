@@ -210,6 +210,32 @@ def dpmfoam_trajectory(case_dir: Path, start_m) -> dict:
             "anchors": int(len(tk) - 1)}
 
 
+_TRIGGER = re.compile(r"description\s+\"([^\"]*)\";.*?totalTime\s+(" + _NUM + r");", re.S)
+
+
+def dpmfoam_profile(case_dir: Path) -> dict:
+    """DPMFoam's own clocks (uniform/profiling of its last write), s: the cloud, the
+    pressure and momentum solves, and the whole run; {} if none was written."""
+    times = []
+    for d in Path(case_dir).iterdir():
+        try:
+            times.append((float(d.name), d))
+        except ValueError:
+            continue
+    for _, d in sorted(times, reverse=True):
+        f = d / "uniform" / "profiling"
+        if f.exists():
+            tot = {}
+            for desc, val in _TRIGGER.findall(f.read_text(errors="replace")):
+                tot[desc] = tot.get(desc, 0.0) + float(val)
+            def part(prefix):
+                return sum(v for k, v in tot.items() if k.startswith(prefix))
+            return {"main": part("application::main"), "cloud": part("cloud::solve"),
+                    "pressure": part("fvMatrix::solve_p"),
+                    "momentum": part("fvMatrix::solve_U")}
+    return {}
+
+
 # ---- the runs ---------------------------------------------------------------
 
 def _cpu_children() -> float:
@@ -258,7 +284,8 @@ def run_dpmfoam(name: str, s: Setting, out: Path, extra=()) -> tuple:
              dt_s=c.coupling.dt_fluid_s, coupling_interval=1, end_time_s=info["end_time_s"],
              alpha_max=info["alpha_max"], drag=info["drag"], start_m=info["start_m"],
              position_anchor_max_m=raw["anchor_max_abs_m"], position_anchors=raw["anchors"],
-             sphere_volume_over_cell=info["sphere_volume_over_cell"])
+             sphere_volume_over_cell=info["sphere_volume_over_cell"],
+             dpmfoam_profile_s=dpmfoam_profile(out))
     settling.write_csv(traj, out / "trajectory.csv")
     write_json(out / "metrics.json", m)
     return m, traj
@@ -332,7 +359,7 @@ def ratios(rows: list) -> list:
 def write_tables(rows: list, out: Path) -> None:
     tables.write_csv(out / "bench_settling.csv", CSV_COLUMNS, rows)
     cols = ["solver", "case", "setting", "cells", "dt_s", "coupling_interval", "wall_s",
-            "cpu_s", "plateau_velocity_m_s", "plateau_rel_error", "gap_rms_error_d",
+            "wall_s_runs", "cpu_s", "plateau_velocity_m_s", "plateau_rel_error", "gap_rms_error_d",
             "arrival_time_s", "end_time_s"]
     lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:
@@ -341,6 +368,8 @@ def write_tables(rows: list, out: Path) -> None:
             v = r.get(k)
             if k == "plateau_rel_error" and isinstance(v, float):
                 cells.append(f"{100 * v:+.1f} %")
+            elif k == "wall_s_runs" and isinstance(v, list):
+                cells.append(" / ".join(f"{x:.1f}" for x in v))
             elif k in ("wall_s", "cpu_s") and isinstance(v, float):
                 cells.append(f"{v:.1f}")
             else:
@@ -392,11 +421,32 @@ def case_names(which: str | None) -> tuple:
     return DEFAULT_CASES if which is None else (ALL_CASES if which == "all" else (which,))
 
 
+def _paired(settings: list) -> list:
+    """The settings whose mesh and dt both solvers run (the ones in the wall ratios)."""
+    key = {(s.solver, _mesh(s.cells), s.dt_s) for s in settings}
+    return [s for s in settings
+            if (("DPMFoam" if s.solver == "scourFoam" else "scourFoam"), _mesh(s.cells),
+                s.dt_s) in key]
+
+
+def _best_of(row: dict, again: dict) -> None:
+    """A repeat of a row's run: the row keeps the shortest wall (and CPU) time, and
+    every wall time in wall_s_runs. The runs are deterministic: the trajectory and the
+    errors are the first run's."""
+    row.setdefault("wall_s_runs", [row["wall_s"]]).append(again["wall_s"])
+    row["wall_s"] = min(row["wall_s_runs"])
+    if again.get("cpu_s") is not None and row.get("cpu_s") is not None:
+        row["cpu_s"] = min(row["cpu_s"], again["cpu_s"])
+
+
 def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool = False,
-         end_time: float | None = None) -> list:
-    """Run the bench; returns its rows. which: E1/E3/E4/all, or None for E4 and E1.
+         end_time: float | None = None, repeat: int = 1) -> list:
+    """Run the bench; returns its rows. which: E1-E4/all, or None for E4 and E1.
     paper_box / fine_mesh: the paper's 300 mm box, or 5 mm cells, instead of the default
-    settings; end_time caps the simulated time of every run."""
+    settings; end_time caps the simulated time of every run. repeat: the runs that
+    enter a wall-time ratio run this many times in rounds (all of them, then all
+    again), each row keeping its shortest wall time: this machine's speed drifts by
+    10-25 % between identical runs minutes apart, and both solvers get the same."""
     names = case_names(which)
     settings_fn = (paper_settings if paper_box else
                    finer_mesh_settings if fine_mesh else default_settings)
@@ -413,6 +463,18 @@ def main(which: str | None, out: Path, paper_box: bool = False, fine_mesh: bool 
                 continue
             if "t_s" in traj and "gap_over_d" in traj:
                 trajs[f"{s.solver} {s.label}"] = traj
+            write_tables(rows, out)
+        first = {(r["solver"], r["setting"]): r for r in rows
+                 if r.get("case") == name and not r.get("failed")}
+        for k in range(1, repeat):
+            for s in _paired(settings_fn(name)):
+                row = first.get((s.solver, s.label))
+                if row is None:
+                    continue
+                print(f"[bench] repeat {k + 1} of {repeat}:", end=" ", flush=True)
+                again, _ = run_row(name, s, out / f"repeat{k + 1}", extra)
+                if not again.get("failed"):
+                    _best_of(row, again)
             write_tables(rows, out)
         if trajs:
             settling.figure(trajs, name, out / name / f"settling_{name}.png",
@@ -432,7 +494,10 @@ def command(args) -> int:
     """`scour bench settling [--case E1|E2|E3|E4|all]`: 1 if a run failed."""
     case_names(args.case)
     out = Path(args.out or f"runs/bench-{args.what}")
+    repeat = getattr(args, "repeat", None) or 1
+    if repeat < 1:
+        raise CaseError(f"bench settling --repeat {repeat}: at least 1")
     rows = main(args.case, out, paper_box=args.paper_box, fine_mesh=args.fine_mesh,
-                end_time=args.end_time)
+                end_time=args.end_time, repeat=repeat)
     print(f"[bench] table: {out}/bench_settling.md")
     return 1 if any(r.get("failed") for r in rows) else 0

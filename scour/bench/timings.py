@@ -45,9 +45,13 @@ from scour.core.paths import existing_run
 DEM_CLASSES = {"ForceResetter", "InsertionSortCollider", "InteractionLoop", "NewtonIntegrator"}
 IO_LABELS = {"snapshot", "checkpoint"}
 STAGES = ("receive", "locate", "map+eps", "forces", "send", "sources")
+# parts of "forces" (logs before these were written have none: 0)
+FORCE_PARTS = ("forces sample", "forces wall", "forces history")
 
 _STAGE = re.compile(r"^Coupling: (\d+) grains, stage wall s: (.*?)(?:, kernel lists rebuilt (\d+))?$")
-_TIMING = re.compile(r"^Timing: solve (\S+) s, write (\S+) s")
+# the momentum / pressure split is in logs written since it was added
+_TIMING = re.compile(r"^Timing: solve (\S+) s(?:, momentum (\S+) s, pressure (\S+) s)?, "
+                     r"write (\S+) s")
 
 
 DEFINITIONS = {
@@ -73,7 +77,7 @@ class ProfileError(CaseError):
 
 def parse_fluid_log(path: Path) -> dict:
     """Per-exchange stage clocks and per-step solve/write clocks of one fluid log."""
-    ex, steps = [], []
+    ex, steps, parts = [], [], []
     for line in Path(path).read_text(errors="replace").splitlines():
         m = _STAGE.match(line)
         if m:
@@ -85,8 +89,10 @@ def parse_fluid_log(path: Path) -> dict:
             continue
         m = _TIMING.match(line)
         if m:
-            steps.append((float(m.group(1)), float(m.group(2))))
-    return {"exchanges": ex, "steps": steps}
+            steps.append((float(m.group(1)), float(m.group(4))))
+            if m.group(2):
+                parts.append((float(m.group(2)), float(m.group(3))))
+    return {"exchanges": ex, "steps": steps, "solve_parts": parts}
 
 
 def _fluid_log(run_dir: Path) -> Path:
@@ -115,7 +121,9 @@ def analyse(run_dir, released_only=False) -> dict:
     from scour import case as case_mod
     case = case_mod.load(run_dir / "case.json")
     fl = parse_fluid_log(_fluid_log(run_dir))
-    ex, steps = fl["exchanges"], fl["steps"]
+    ex, steps, parts = fl["exchanges"], fl["steps"], fl["solve_parts"]
+    if len(parts) != len(steps):
+        parts = []                    # a log from before the split: no split
     if case.fluid_only:
         return _fluid_only(case, steps)
     timing_path = run_dir / "yade" / "timing.json"
@@ -139,10 +147,14 @@ def analyse(run_dir, released_only=False) -> dict:
         # exchange k happened at the release itself; the fluid step after it and
         # the exchanges after it belong to the stretch
         k = int(rel["exchange"])
-        ex, steps = ex[k + 1:], steps[k:]
+        ex, steps, parts = ex[k + 1:], steps[k:], parts[k:]
         if not ex or not steps:
             raise ProfileError(f"{run_dir}: no exchange after the release")
     dem, foam, yade_io, dem_steps = tot["dem"], tot["foam"], tot["io"], tot["steps"]
+    # YADE's sleep ahead of an exchange (coupling.yade_idle_sleep_fraction) is part of
+    # its wait for the fluid, though the guard's clock holds it
+    yade_slept = 0.0 if released_only else float(ty.get("yade_slept_s") or 0.0)
+    foam += yade_slept
 
     def total(key):
         return sum(r.get(key, 0.0) for r in ex)
@@ -188,9 +200,21 @@ def analyse(run_dir, released_only=False) -> dict:
                     "exchange": exchange, "cfd_critical": cfd, "fluid_solve": solve,
                     "fluid_write": write, "fluid_write_critical": write_crit,
                     "yade_io": yade_io, "fluid_wait_for_yade": fluid_wait,
-                    "fluid_slept": fluid_slept},
+                    "fluid_slept": fluid_slept, "yade_slept": yade_slept},
         "definitions": DEFINITIONS,
     }
+    if parts:
+        mom, pres = sum(m for m, _ in parts), sum(q for _, q in parts)
+        out["fluid_solve_split_s"] = {"momentum": mom, "pressure": pres,
+                                      "other": max(0.0, solve - mom - pres)}
+    out["fluid_force_parts_s"] = {k: total(k) for k in FORCE_PARTS}
+    run_wall = files.read_json(run_dir / "run.json", "run record").get("wall_s") \
+        if (run_dir / "run.json").exists() and not released_only else None
+    if run_wall:
+        # the job as a user waits for it, less YADE's loop: mpiexec, YADE's import and
+        # scene, the fluid's start (beside YADE's), the finish
+        out["startup_and_finish_s"] = max(0.0, run_wall - W)
+        out["job_wall_s"] = run_wall
     return out
 
 
@@ -249,6 +273,22 @@ def table(p: dict) -> str:
                     f"{pct(p['busy_cfd'])} solving, idle {pct(p['fluid_idle'])} waiting for YADE"
                     + (f" ({pct(p['fluid_asleep'])} asleep)" if p.get("fluid_asleep") else "")
                     if "exchange_s_per_exchange" in p else ""))
+    sp, fp = p.get("fluid_solve_split_s"), p.get("fluid_force_parts_s") or {}
+    if sp:
+        lines.append(f"fluid solve {s.get('fluid_solve', 0):.2f} s: momentum "
+                     f"{sp['momentum']:.2f}, pressure {sp['pressure']:.2f}, the rest (d(U)/dt, "
+                     f"turbulence, checks) {sp['other']:.2f} s")
+    if any(fp.values()):
+        st = p.get("fluid_stage_s", {})
+        lines.append(f"fluid exchange: locate {st.get('locate', 0):.2f}, map+eps "
+                     f"{st.get('map+eps', 0):.2f}, sampling {fp['forces sample']:.2f}, wall terms "
+                     f"{fp['forces wall']:.2f}, history (undisturbed slip, history force) "
+                     f"{fp['forces history']:.2f}, forces in all {st.get('forces', 0):.2f}, "
+                     f"sources {st.get('sources', 0):.2f} s")
+    if p.get("startup_and_finish_s") is not None:
+        lines.append(f"the job {p['job_wall_s']:.1f} s: {p['startup_and_finish_s']:.1f} s outside "
+                     f"YADE's loop (mpiexec, YADE's import and scene, the fluid's start, the "
+                     f"finish)")
     return "\n".join(lines)
 
 

@@ -290,6 +290,13 @@ class Coupling(Section):
                                         "broadcast, instead of busy-polling in it: frees "
                                         "the core, changes only timing (0: off, always "
                                         "spin)")
+    yade_idle_sleep_fraction: float = si("1", 0.0, lo=0.0, hi=0.99,
+                                         doc="YADE sleeps this part of its expected wait "
+                                             "for the fluid (the smallest of its last 3) "
+                                             "before each exchange, instead of polling in "
+                                             "FoamCoupling's receive: frees the core when "
+                                             "the fluid step is the longer one; changes "
+                                             "only timing (0: off)")
     terminate_signal: str = si("", "negative", choices=("negative", "ten"),
                                doc="how YADE ends the run: a negative count (ours; any "
                                    "particle count allowed) or killMPI()'s 10")

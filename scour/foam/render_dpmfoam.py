@@ -120,6 +120,10 @@ def write_case(case: Case, case_dir: Path, *, alpha_max: float = ALPHA_MAX_UNITY
         "purgeWrite": 0, "writeFormat": "ascii", "writePrecision": 12,
         "writeCompression": "off", "timeFormat": "general", "timePrecision": 10,
         "runTimeModifiable": "false", "adjustTimeStep": "no",
+        # OpenFOAM's own clocks (uniform/profiling at each write): where DPMFoam's
+        # time goes, for the side-by-side profile in scour bench settling
+        "profiling": {"active": "true", "cpuInfo": "false", "memInfo": "false",
+                      "sysInfo": "false"},
     }, "system")
     x0, x1, nc = dom.min_m, dom.max_m, dom.cells
     verts = [(x0[0], x0[1], x0[2]), (x1[0], x0[1], x0[2]), (x1[0], x1[1], x0[2]),

@@ -134,6 +134,10 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         block_mesh.write_block_mesh_dict(pm, fluid_dir)
 
     linear = "Gauss linear"
+    # A box is meshed as one uniform block: its faces are orthogonal, the
+    # non-orthogonal correction is zero, and computing it (a gradient per
+    # laplacian) is wasted. The O-grid around a pile is not orthogonal.
+    sn_grad = "uncorrected" if dom.kind == "box" else "corrected"
     _write(fluid_dir / "system/fvSchemes", {
         "ddtSchemes": {"default": "Euler"},
         "gradSchemes": {"default": linear},
@@ -146,9 +150,9 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
                                       else "Gauss linearUpwind grad(U)"),
                        "div(phi,k)": "Gauss limitedLinear 1",
                        "div(phi,omega)": "Gauss limitedLinear 1"},
-        "laplacianSchemes": {"default": "Gauss linear corrected"},
+        "laplacianSchemes": {"default": f"Gauss linear {sn_grad}"},
         "interpolationSchemes": {"default": "linear"},
-        "snGradSchemes": {"default": "corrected"},
+        "snGradSchemes": {"default": sn_grad},
         "wallDist": {"method": "meshWave"},
     })
     # Stopping rules from the case ([fluid]): the last PISO corrector converges to

@@ -21,11 +21,15 @@ def runs(built, tmp_path_factory):
     from scour import case as case_mod
     from scour.launch import run as run_mod
     out = {}
-    for K in (1, 2):
-        c = case_mod.load(built / "cases" / "stokes_settling", OVERRIDES + [f"run.fluid_ranks={K}"])
-        d = tmp_path_factory.mktemp(f"stokes_K{K}")
+    # K = 1 and 2 with the history in blocks (the default), and K = 1 with every
+    # exchange kept apart (the exact sums the blocks stand for)
+    for key, extra in ((1, []), (2, []), ("exact", ["coupling.history_exact_blocks=10000000"])):
+        K = 1 if key == "exact" else key
+        c = case_mod.load(built / "cases" / "stokes_settling",
+                          OVERRIDES + [f"run.fluid_ranks={K}"] + extra)
+        d = tmp_path_factory.mktemp(f"stokes_{key}")
         run_mod.launch(c, d, echo=False)
-        out[K] = d
+        out[key] = d
     return out
 
 
@@ -53,6 +57,16 @@ def test_one_and_two_fluid_ranks_agree(runs):
     rel = np.max(np.abs(a["vz_m_s"] - b["vz_m_s"])) / np.max(np.abs(a["vz_m_s"]))
     print(f"max |v_K1 - v_K2| / max|v| = {rel:.2e}")
     assert rel < 1e-6
+
+
+def test_the_history_in_blocks_stands_for_the_exact_sums(runs):
+    """1,400 exchanges: the blocks merge from the 33rd on; the velocity they give stays
+    within 1e-4 of the exact sums' (the midpoint rule's error is about 1/(24*32^2))."""
+    a, b = readers.read_trajectory(runs["exact"]), readers.read_trajectory(runs[1])
+    assert len(a) == len(b)
+    rel = np.max(np.abs(a["vz_m_s"] - b["vz_m_s"])) / np.max(np.abs(a["vz_m_s"]))
+    print(f"max |v_blocks - v_exact| / max|v| = {rel:.2e}")
+    assert 0 < rel < 1e-4
 
 
 @pytest.mark.parametrize("K", [1, 2])

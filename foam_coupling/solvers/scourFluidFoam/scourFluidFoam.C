@@ -90,16 +90,18 @@ int main(int argc, char *argv[])
 
         // Momentum predictor and PISO corrector
         #include "UEqn.H"
+        const scalar tMomentum = stepClock.timeIncrement();
         while (piso.correct())
         {
             #include "pEqn.H"
         }
+        const scalar tPressure = stepClock.timeIncrement();
 
         laminarTransport.correct();
         turbulence->correct();
 
         #include "checkFields.H"
-        const scalar tSolve = stepClock.timeIncrement();
+        const scalar tSolve = tMomentum + tPressure + stepClock.timeIncrement();
 
         #include "writeFields.H"
         #include "printTiming.H"

@@ -116,17 +116,19 @@ int main(int argc, char *argv[])
 
         // Volume-averaged momentum predictor and PISO corrector
         #include "UEqn.H"
+        const scalar tMomentum = stepClock.timeIncrement();
         while (piso.correct())
         {
             #include "pEqn.H"
         }
+        const scalar tPressure = stepClock.timeIncrement();
         #include "updateDUDt.H"
 
         laminarTransport.correct();
         turbulence->correct();
 
         #include "checkFields.H"
-        const scalar tSolve = stepClock.timeIncrement();
+        const scalar tSolve = tMomentum + tPressure + stepClock.timeIncrement();
 
         #include "writeFields.H"
         #include "printTiming.H"

@@ -116,7 +116,9 @@ void Foam::yade::couplingDiagnostics::printStages
 {
     Info<< "Coupling: " << nGrains << " grains, stage wall s: receive "
         << t.receive << ", slept " << t.slept << ", locate " << t.locate << ", map+eps " << t.map
-        << ", forces " << t.forces << ", send " << t.send << ", sources "
+        << ", forces " << t.forces << ", forces sample " << t.sample
+        << ", forces wall " << t.wall << ", forces history " << t.history
+        << ", send " << t.send << ", sources "
         << t.sources << ", kernel lists rebuilt " << nRebuilt
         << ", kernel weights kept " << nKept << endl;
 }

@@ -51,7 +51,12 @@ struct stageTimes
     scalar slept = 0;
     scalar locate = 0;
     scalar map = 0;
+    //- Sampling the fluid at the grains, then computing their forces (of
+    //  which the wall terms and the history part): all in forces
     scalar forces = 0;
+    scalar sample = 0;
+    scalar wall = 0;
+    scalar history = 0;
     scalar send = 0;
     scalar sources = 0;
 };

@@ -6,6 +6,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "grainForces.H"
+#include "clockTime.H"
 #include "couplingEntries.H"
 #include "parallelSums.H"
 #include "mathematicalConstants.H"
@@ -73,8 +74,36 @@ void Foam::yade::grainForces::compute
     slip_.setSize(n);       slip_ = Zero;
     eps_.setSize(n);        eps_ = 0;
 
+    clockTime clock;
     vectorList Fwall;
     wall_->forces(grains, dt, Fwall);
+    wallTime_ = clock.timeIncrement();
+
+    // The history part first, in a loop of its own so that its cost shows
+    // (scour bench profile): the slip without the grain's own wake, and the
+    // history force on it
+    wU_.setSize(n);     wU_ = Zero;
+    Fhist_.setSize(n);  Fhist_ = Zero;
+    vectorList& wU = wU_;
+    vectorList& Fhist = Fhist_;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!grains.ownedHere(i))
+        {
+            continue;
+        }
+        const vector w = uS[i] - grains.velocity(i);
+        wU[i] = history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
+        if (history_->active())
+        {
+            slip_[i] = wU[i];
+            Fhist[i] = history_->force
+            (
+                history.past(i), wU[i], 2*grains.radius(i), nu, rho, dt
+            );
+        }
+    }
+    historyTime_ = clock.timeIncrement();
 
     label nBad = 0;
     for (label i = 0; i < n; ++i)
@@ -85,27 +114,16 @@ void Foam::yade::grainForces::compute
         }
         const scalar d = 2*grains.radius(i);
         const scalar Vp = pi*pow3(d)/6;
-        const vector v = grains.velocity(i);
         const scalar eps = max(eS[i], map.epsMin());
-        const vector w = uS[i] - v;
-
-        const vector wU =
-            history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
         const scalar K = history.dragCoeff
         (
             i,
-            drag_->coeff(d, mag(wU), eps, nu, rho),
+            drag_->coeff(d, mag(wU[i]), eps, nu, rho),
             map.sigma()
         );
         K_[i] = K;
         eps_[i] = eps;
-        Fdrag_[i] = K*wU;
-        vector Fhist(Zero);
-        if (history_->active())
-        {
-            slip_[i] = wU;
-            Fhist = history_->force(history.past(i), wU, d, nu, rho, dt);
-        }
+        Fdrag_[i] = K*wU[i];
         if (pressureForce_)
         {
             // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
@@ -124,9 +142,9 @@ void Foam::yade::grainForces::compute
         // (history and wall forces are in the total, not in the drag column;
         //  the wall force's reaction is the wall's, not the fluid's)
         force_[i] =
-            Fdrag_[i] + Fhist + Fwall[i] + pressure_[i] + buoyancy_[i]
+            Fdrag_[i] + Fhist[i] + Fwall[i] + pressure_[i] + buoyancy_[i]
           + addedMass_[i];
-        coupled_[i] = Fdrag_[i] + Fhist + Cm*rho*Vp*aS[i];
+        coupled_[i] = Fdrag_[i] + Fhist[i] + Cm*rho*Vp*aS[i];
 
         if (!std::isfinite(magSqr(force_[i])) || !std::isfinite(magSqr(torque_[i])))
         {

@@ -75,6 +75,15 @@ class grainForces
         scalarList K_, eps_;
         vectorList slip_;
 
+        //- Scratch per grain, kept between exchanges (no reallocation): the
+        //  undisturbed slip and the history force
+        vectorList wU_, Fhist_;
+
+        //- Wall time of the last compute's wall terms and of its history
+        //  part (undisturbed slip and history force), s
+        scalar wallTime_ = 0;
+        scalar historyTime_ = 0;
+
 
 public:
 
@@ -114,6 +123,8 @@ public:
         const scalarList& K() const { return K_; }
         const scalarList& eps() const { return eps_; }
         const vectorList& slip() const { return slip_; }
+        scalar wallTime() const { return wallTime_; }
+        scalar historyTime() const { return historyTime_; }
 };
 
 } // End namespace yade

@@ -154,8 +154,11 @@ bool Foam::yade::particleCoupling::exchange()
     t.map = clock.timeIncrement();
 
     sampler_.sample(grains, locator_.cellOf(), map_);
+    t.sample = clock.timeIncrement();
     forces_.compute(grains, sampler_, map_, history_, dt, time.timeName());
-    t.forces = clock.timeIncrement();
+    t.forces = t.sample + clock.timeIncrement();
+    t.wall = forces_.wallTime();
+    t.history = forces_.historyTime();
 
     grains.sendForces(forces_.force(), forces_.torque());
     const scalar dtYade = grains.exchangeDeltaT(dt);
