@@ -231,8 +231,8 @@ def dpmfoam_profile(case_dir: Path) -> dict:
             def part(prefix):
                 return sum(v for k, v in tot.items() if k.startswith(prefix))
             return {"main": part("application::main"), "cloud": part("cloud::solve"),
-                    "pressure": part("fvMatrix::solve_p"),
-                    "momentum": part("fvMatrix::solve_U")}
+                    "pressure": part("fvMatrix::solve.p"),
+                    "momentum": part("fvMatrix::solve.U")}
     return {}
 
 

@@ -26,7 +26,7 @@ class Fluid(Section):
                              "equation: limitedLinear (TVD, bounded), linear (central, "
                              "no numerical diffusion) or upwind (first order, for checks)")
     # The linear solvers' stopping rules (OpenFOAM's normalised residuals). The
-    # defaults come from a tolerance study on the ten Cate cases (docs/performance.md,
+    # defaults come from a tolerance study on the ten Cate cases (docs/small-cases.md,
     # "Solver tolerances"); the K = 1 against K = 2 identity checks set them tighter.
     pressure_solver: str = si("", "GAMG", choices=("GAMG", "PCG"),
                               doc="pressure solver: GAMG (multigrid) or PCG "
