@@ -494,7 +494,8 @@ def command(args) -> int:
     """`scour bench settling [--case E1|E2|E3|E4|all]`: 1 if a run failed."""
     case_names(args.case)
     out = Path(args.out or f"runs/bench-{args.what}")
-    repeat = getattr(args, "repeat", None) or 1
+    repeat = getattr(args, "repeat", None)
+    repeat = 1 if repeat is None else repeat
     if repeat < 1:
         raise CaseError(f"bench settling --repeat {repeat}: at least 1")
     rows = main(args.case, out, paper_box=args.paper_box, fine_mesh=args.fine_mesh,
