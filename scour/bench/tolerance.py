@@ -25,6 +25,7 @@ from scour.core import tables
 from scour.core.atomic import write_json, write_text
 
 from . import settling as bench
+from . import timings
 
 # (label, pressure solver, tolerance, relTol of the first corrector, velocity tolerance)
 TIGHT = ("tight", "GAMG", 1e-11, 0.0, 1e-13)
@@ -50,11 +51,9 @@ def overrides(setting) -> list:
 
 
 def _solve_ms(run_dir: Path) -> float:
-    """Mean of the fluid log's per-step solve time, ms."""
-    s = [float(line.split()[2]) for log in Path(run_dir).glob("log.scourFoam*")
-         for line in log.read_text(errors="replace").splitlines()
-         if line.startswith("Timing: solve")]
-    return 1e3 * float(np.mean(s)) if s else float("nan")
+    """Mean of the fluid log's per-step solve time, ms (the profile's parser)."""
+    steps = timings.parse_fluid_log(timings._fluid_log(Path(run_dir)))["steps"]
+    return 1e3 * float(np.mean([solve for solve, _ in steps])) if steps else float("nan")
 
 
 def study(names, out: Path, dt_s=5e-4, dem_steps=50) -> list:

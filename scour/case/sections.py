@@ -32,8 +32,8 @@ class Fluid(Section):
                               doc="pressure solver: GAMG (multigrid) or PCG "
                                   "(conjugate gradients, DIC preconditioner)")
     pressure_tolerance: float = si("1", 1e-7, lo=0.0, hi=1e-2, lo_open=True,
-                                   doc="pressure solver (GAMG): normalised residual at "
-                                       "which the last PISO corrector stops")
+                                   doc="pressure solver: normalised residual at which "
+                                       "the last PISO corrector stops")
     pressure_rel_tol: float = si("1", 0.01, lo=0.0, hi=0.5,
                                  doc="pressure solver: the correctors before the last stop "
                                      "at this fraction of their initial residual (0: all "

@@ -84,8 +84,6 @@ void Foam::yade::grainForces::compute
     // history force on it
     wU_.setSize(n);     wU_ = Zero;
     Fhist_.setSize(n);  Fhist_ = Zero;
-    vectorList& wU = wU_;
-    vectorList& Fhist = Fhist_;
     for (label i = 0; i < n; ++i)
     {
         if (!grains.ownedHere(i))
@@ -93,13 +91,13 @@ void Foam::yade::grainForces::compute
             continue;
         }
         const vector w = uS[i] - grains.velocity(i);
-        wU[i] = history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
+        wU_[i] = history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
         if (history_->active())
         {
-            slip_[i] = wU[i];
-            Fhist[i] = history_->force
+            slip_[i] = wU_[i];
+            Fhist_[i] = history_->force
             (
-                history.past(i), wU[i], 2*grains.radius(i), nu, rho, dt
+                history.past(i), wU_[i], 2*grains.radius(i), nu, rho, dt
             );
         }
     }
@@ -118,12 +116,12 @@ void Foam::yade::grainForces::compute
         const scalar K = history.dragCoeff
         (
             i,
-            drag_->coeff(d, mag(wU[i]), eps, nu, rho),
+            drag_->coeff(d, mag(wU_[i]), eps, nu, rho),
             map.sigma()
         );
         K_[i] = K;
         eps_[i] = eps;
-        Fdrag_[i] = K*wU[i];
+        Fdrag_[i] = K*wU_[i];
         if (pressureForce_)
         {
             // Kinematic OpenFOAM p: times rho for newtons. The hydrostatic
@@ -142,9 +140,9 @@ void Foam::yade::grainForces::compute
         // (history and wall forces are in the total, not in the drag column;
         //  the wall force's reaction is the wall's, not the fluid's)
         force_[i] =
-            Fdrag_[i] + Fhist[i] + Fwall[i] + pressure_[i] + buoyancy_[i]
+            Fdrag_[i] + Fhist_[i] + Fwall[i] + pressure_[i] + buoyancy_[i]
           + addedMass_[i];
-        coupled_[i] = Fdrag_[i] + Fhist[i] + Cm*rho*Vp*aS[i];
+        coupled_[i] = Fdrag_[i] + Fhist_[i] + Cm*rho*Vp*aS[i];
 
         if (!std::isfinite(magSqr(force_[i])) || !std::isfinite(magSqr(torque_[i])))
         {

@@ -22,7 +22,12 @@ Foam::yade::undisturbedHistory::undisturbedHistory
 :
     correction_(correction::none),
     length_(label(boundedEntry(dict, "length", 1, 1e7, false, false))),
-    exactBlocks_(label(dict.getOrDefault<scalar>("exactBlocks", 32))),
+    exactBlocks_
+    (
+        dict.found("exactBlocks")
+      ? label(boundedEntry(dict, "exactBlocks", 1, 1e7, false, false))
+      : 32
+    ),
     rhoF_(rhoF),
     nu_(nu)
 {
