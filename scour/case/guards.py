@@ -170,12 +170,13 @@ def warnings(case) -> list:
 
 def velocity_limit_m_s(case) -> float:
     """Speed no grain or fluid cell should reach: run.blowup_velocity_factor times the
-    case's physical scale (twice the current, for the pile's side flow; the grains'
-    terminal velocity; the initial grain velocity; free fall over the domain height)."""
+    case's physical scale (twice the current, for the pile's side flow; the fastest
+    moving wall; the grains' terminal velocity; the initial grain velocity; free fall
+    over the domain height)."""
     dom = case.domain
     H = dom.max_m[2] - dom.min_m[2]
     g = math.sqrt(sum(x * x for x in case.run.gravity_m_s2))
-    scale = max(2 * case.flow.mean_velocity_m_s,
+    scale = max(2 * case.flow.mean_velocity_m_s, dom.wall_speed_m_s,
                 abs(case.terminal_velocity_m_s) if not case.fluid_only else 0.0,
                 math.sqrt(sum(v * v for v in case.scene.velocity_m_s)),
                 math.sqrt(2 * g * H), 1e-3)

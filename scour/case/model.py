@@ -181,7 +181,8 @@ class Case:
         if pm is None:
             dx = min(self.domain.cell_size_m)
             u = max(abs(self.stokes_velocity_m_s) if not self.fluid_only else 0.0,
-                    math.sqrt(sum(v * v for v in self.scene.velocity_m_s)), 1e-30)
+                    math.sqrt(sum(v * v for v in self.scene.velocity_m_s)),
+                    self.domain.wall_speed_m_s, 1e-30)
             return u * c.dt_fluid_s / dx, u, dx
         h = first_cell_heights(pm)
         V = self.flow.mean_velocity_m_s

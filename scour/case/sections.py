@@ -65,6 +65,9 @@ class Grains(Section):
                                "sand); diameter_m must not be smaller")
 
 
+AXES = ("x", "y", "z")
+
+
 @dataclass(frozen=True)
 class Domain(Section):
     kind: str = si("", "box", choices=("box", "pile_channel"),
@@ -73,6 +76,25 @@ class Domain(Section):
     min_m: list = si("m", [0.0, 0.0, 0.0], doc="lower corner of the fluid box")
     max_m: list = si("m", [0.1, 0.1, 0.1], doc="upper corner of the fluid box")
     cells: list = si("1", [10, 10, 10], lo=1, hi=100000, doc="cells along x, y, z")
+    # A box's faces are still walls unless joined or moved here (a shear cell, a
+    # periodic channel; YADE's FoamCoupling examples are periodic in x and z between
+    # two moving walls). A YADE script with a periodic cell needs the fluid joined the
+    # same way (yade_scripts/script_guard.py).
+    periodic: str = si("", "", doc="box: the axes whose two faces are joined into a cyclic "
+                                   "pair (any of 'x', 'y', 'z', e.g. 'xz'; '': none)")
+    wall_velocity_xmin_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at x = min_m[0] "
+                                          "(tangential only: the box stays closed)")
+    wall_velocity_xmax_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at x = max_m[0]")
+    wall_velocity_ymin_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at y = min_m[1]")
+    wall_velocity_ymax_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at y = max_m[1]")
+    wall_velocity_zmin_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at z = min_m[2]")
+    wall_velocity_zmax_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                                      doc="box: velocity of the wall at z = max_m[2]")
 
     def check(self, section: str) -> None:
         super().check(section)
@@ -82,6 +104,37 @@ class Domain(Section):
                                 f"{section}.min_m[{k}] = {self.min_m[k]}")
             if not isinstance(self.cells[k], int):
                 raise CaseError(f"{section}.cells[{k}] = {self.cells[k]!r} must be an integer")
+        axes = self.periodic
+        if any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
+            raise CaseError(f"{section}.periodic = {axes!r} is not allowed: must be distinct "
+                            f"axes among 'x', 'y', 'z' (e.g. 'xz'), or '' for none")
+        for face, v in self.wall_velocities.items():
+            key = f"{section}.wall_velocity_{face}_m_s"
+            if not any(v):
+                continue
+            if self.kind != "box":
+                raise CaseError(f"{key} = {v!r} needs domain.kind = 'box' (the pile "
+                                f"channel's walls are the bed and the pile)")
+            if face[0] in axes:
+                raise CaseError(f"{key} = {v!r} moves a face that domain.periodic = "
+                                f"{axes!r} joins to its opposite: a cyclic face is no wall")
+            k = AXES.index(face[0])
+            if v[k] != 0.0:
+                raise CaseError(f"{key}[{k}] = {v[k]!r} m/s would move the wall through the "
+                                f"fluid: a wall moves along itself only (0 normal to it)")
+        if axes and self.kind != "box":
+            raise CaseError(f"{section}.periodic = {axes!r} needs domain.kind = 'box'")
+
+    @property
+    def wall_velocities(self) -> dict:
+        """{face: velocity} for xmin, xmax, ymin, ymax, zmin, zmax."""
+        return {f"{a}{e}": getattr(self, f"wall_velocity_{a}{e}_m_s")
+                for a in AXES for e in ("min", "max")}
+
+    @property
+    def wall_speed_m_s(self) -> float:
+        """The fastest wall's speed (0 for a still box)."""
+        return max(sum(c * c for c in v) ** 0.5 for v in self.wall_velocities.values())
 
     @property
     def cell_size_m(self) -> list:

@@ -10,6 +10,10 @@ the settling cases and the pile channel share one table:
     inlet     fixedValue (face)   zeroGradient    fixedValue (face)   calculated
     outlet    inletOutlet         fixedValue 0    inletOutlet         calculated
     symmetry  symmetry            symmetry        symmetry            symmetry
+    cyclic    cyclic              cyclic          cyclic              cyclic
+
+A moving wall (a box face with domain.wall_velocity_*) is a wall whose U is its fixed
+velocity instead of noSlip.
 
 Inlet values come face by face from scour.foam.inflow_profile (the exact face mean of
 the log law, so the inflow flux is V W H); decomposePar splits them for K ranks.
@@ -23,7 +27,7 @@ from PyFoam.Basics.DataStructures import Field, Vector
 TURBULENCE_MODELS = ("laminar", "kOmegaSST", "WALE")
 RAS_MODELS = ("kOmegaSST",)
 LES_MODELS = ("WALE",)
-ROLES = ("wall", "inlet", "outlet", "symmetry")
+ROLES = ("wall", "inlet", "outlet", "symmetry", "cyclic")
 
 
 def fields_of(model: str) -> tuple:
@@ -56,12 +60,14 @@ def _values(a) -> str:
     return nonuniform_list(a)
 
 
-def boundary_fields(patches: dict, model: str, inflow=None) -> dict:
+def boundary_fields(patches: dict, model: str, inflow=None, wall_velocity=None) -> dict:
     """{field: {patch: bc dict}} for U, p and the model's turbulence fields.
 
     patches: {name: role}; inflow: None, or per-face inlet values in the patch's
-    face order (scour.foam.inflow_profile.inlet_values): U (N, 3), k, omega, nut (N,).
+    face order (scour.foam.inflow_profile.inlet_values): U (N, 3), k, omega, nut (N,);
+    wall_velocity: {wall patch: [ux, uy, uz]} for the walls that move.
     """
+    wall_velocity = wall_velocity or {}
     for name, role in patches.items():
         if role not in ROLES:
             raise ValueError(f"patch {name!r}: role {role!r} must be one of {ROLES}")
@@ -69,8 +75,13 @@ def boundary_fields(patches: dict, model: str, inflow=None) -> dict:
         raise ValueError("an inlet patch needs an inflow profile")
     out = {f: {} for f in ("U", "p") + fields_of(model)}
     for name, role in patches.items():
+        if role == "cyclic":
+            for f in out:
+                out[f][name] = {"type": "cyclic"}
+            continue
         if role == "wall":
-            out["U"][name] = {"type": "noSlip"}
+            out["U"][name] = ({"type": "fixedValue", "value": Field(Vector(*wall_velocity[name]))}
+                              if name in wall_velocity else {"type": "noSlip"})
             out["p"][name] = {"type": "zeroGradient"}
         elif role == "inlet":
             out["U"][name] = {"type": "fixedValue", "value": _values(inflow["U"])}
@@ -127,9 +138,9 @@ def internal_values(model: str, inflow=None, at_rest: bool = False) -> dict:
 
 
 def write_fields(write, fluid_dir: Path, patches: dict, model: str, inflow=None,
-                 at_rest: bool = False, crossflow: float = 0.0) -> None:
+                 at_rest: bool = False, crossflow: float = 0.0, wall_velocity=None) -> None:
     """write(path, entries, cls, location): render_foam's dictionary writer."""
-    bcs = boundary_fields(patches, model, inflow)
+    bcs = boundary_fields(patches, model, inflow, wall_velocity)
     init = internal_values(model, inflow, at_rest)
     if crossflow:
         init["U"] = Vector(init["U"][0], float(crossflow), init["U"][2])

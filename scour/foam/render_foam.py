@@ -43,20 +43,46 @@ def _dimensioned(dims: str, value) -> str:
     return f"{dims} {value!r}"
 
 
+# The box's faces by the block's vertex numbers (hex 0 1 2 3 4 5 6 7), outward normals.
+BOX_FACES = {"xmin": "(0 4 7 3)", "xmax": "(1 2 6 5)", "ymin": "(0 1 5 4)",
+             "ymax": "(3 7 6 2)", "zmin": "(0 3 2 1)", "zmax": "(4 5 6 7)"}
+
+
+def box_patches(dom) -> list:
+    """[(name, role, faces, wall velocity)] of a box: the still walls together as
+    'walls' (the whole box when nothing is joined or moved, as it always was), a moving
+    wall as its own patch named by its face, a joined pair as two cyclic patches named
+    by their faces (xmin, xmax)."""
+    still, moving, cyclic = [], [], []
+    for face, v in dom.wall_velocities.items():
+        if face[0] in dom.periodic:
+            cyclic.append((face, "cyclic", [BOX_FACES[face]], None))
+        elif any(v):
+            moving.append((face, "wall", [BOX_FACES[face]], [float(c) for c in v]))
+        else:
+            still.append(BOX_FACES[face])
+    return ([("walls", "wall", still, None)] if still else []) + moving + cyclic
+
+
 def _write_box_mesh(case: Case, fluid_dir: Path) -> None:
     dom = case.domain
     x0, x1, nc = dom.min_m, dom.max_m, dom.cells
     pts = [(x0[0], x0[1], x0[2]), (x1[0], x0[1], x0[2]), (x1[0], x1[1], x0[2]),
            (x0[0], x1[1], x0[2]), (x0[0], x0[1], x1[2]), (x1[0], x0[1], x1[2]),
            (x1[0], x1[1], x1[2]), (x0[0], x1[1], x1[2])]
+    patches = ""
+    for name, role, faces, _ in box_patches(dom):
+        # a cyclic face's partner is the opposite face of the same axis
+        partner = (f"        neighbourPatch {name[0]}{'max' if name.endswith('min') else 'min'};\n"
+                   if role == "cyclic" else "")
+        patches += (f"    {name}\n    {{\n        type {role};\n{partner}        faces\n"
+                    f"        (\n            {' '.join(faces)}\n        );\n    }}\n")
     block_text = (
         "convertToMeters 1;\n"
         "vertices\n(\n" + "".join(f"    ({p[0]!r} {p[1]!r} {p[2]!r})\n" for p in pts) + ");\n"
         f"blocks\n(\n    hex (0 1 2 3 4 5 6 7) ({nc[0]} {nc[1]} {nc[2]}) simpleGrading (1 1 1)\n);\n"
         "edges ();\n"
-        "boundary\n(\n    walls\n    {\n        type wall;\n        faces\n        (\n"
-        "            (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)\n"
-        "        );\n    }\n);\nmergePatchPairs ();\n")
+        "boundary\n(\n" + patches + ");\nmergePatchPairs ();\n")
     path = fluid_dir / "system/blockMeshDict"
     path.write_text("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
                     "    object blockMeshDict;\n}\n// Written by scour.render_foam.\n"
@@ -244,7 +270,9 @@ def write_fields(case: Case, fluid_dir: Path) -> None:
     fluid_dir = Path(fluid_dir)
     model = case.fluid.turbulence
     if case.domain.kind == "box":
-        render_fields.write_fields(_write, fluid_dir, {"walls": "wall"}, model)
+        patches = box_patches(case.domain)
+        render_fields.write_fields(_write, fluid_dir, {p[0]: p[1] for p in patches}, model,
+                                   wall_velocity={p[0]: p[3] for p in patches if p[3]})
         return
     from . import inflow_profile
 

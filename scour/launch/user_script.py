@@ -103,7 +103,8 @@ GUARD = YADE_SCRIPTS / "script_guard.py"
 
 def script_argv(script: Path, args) -> list:
     """The DEM side's argv: the guard (yade_scripts/script_guard.py: refuses a periodic
-    cell, then runs the script unchanged), the script, its arguments."""
+    cell the fluid is not joined to match, then runs the script unchanged), the script,
+    its arguments."""
     script = Path(script)
     if not script.is_file():
         raise case_mod.CaseError(f"scour yade {script}: no such script file")
