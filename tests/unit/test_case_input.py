@@ -110,3 +110,22 @@ def test_tangential_wall_drag_needs_a_range():
     with pytest.raises(case_mod.CaseError) as e:
         load("coupling.wall_lubrication_range=0", name=ROOT / "cases" / "tencate2002")
     assert "coupling.wall_tangential" in str(e.value) and "range" in str(e.value)
+
+
+@pytest.mark.parametrize("override, words", [
+    ('domain.periodic="xq"', ["domain.periodic", "'xq'", "distinct axes"]),
+    ('domain.periodic="xx"', ["domain.periodic", "'xx'"]),
+    ("domain.wall_velocity_ymax_m_s=[0.0, 0.1, 0.0]",
+     ["domain.wall_velocity_ymax_m_s[1]", "along itself"]),
+])
+def test_joined_and_moving_box_faces_are_checked(override, words):
+    with pytest.raises(case_mod.CaseError) as e:
+        load(override)
+    for w in words:
+        assert w in str(e.value), str(e.value)
+
+
+def test_a_cyclic_face_cannot_move():
+    with pytest.raises(case_mod.CaseError) as e:
+        load('domain.periodic="x"', "domain.wall_velocity_xmin_m_s=[0.0, 0.1, 0.0]")
+    assert "domain.wall_velocity_xmin_m_s" in str(e.value) and "cyclic" in str(e.value)

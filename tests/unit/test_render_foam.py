@@ -68,3 +68,33 @@ def test_convection_scheme_of_the_coupled_momentum_equation(tmp_path):
         entry = fv["divSchemes"]["div(alphaPhi,U)"]
         words = entry if isinstance(entry, list) else str(entry).split()
         assert " ".join(str(w) for w in words) == scheme
+
+
+def test_box_faces_joined_into_cyclic_pairs_and_moving_walls(tmp_path):
+    # YADE's own FoamCoupling examples: a cube periodic in x and z between two walls
+    # sliding in x (cases/yade-example-icofoam)
+    c = case_mod.load(ROOT / "cases" / "yade-example-icofoam", ["scene.kind=none"])
+    render_foam.write_case(c, tmp_path)
+    mesh = ParsedParameterFile(str(tmp_path / "system" / "blockMeshDict"))
+    b = mesh["boundary"]
+    patches = {b[i]: b[i + 1] for i in range(0, len(b), 2)}
+    assert set(patches) == {"ymin", "ymax", "xmin", "xmax", "zmin", "zmax"}
+    for a in "xz":
+        assert patches[f"{a}min"]["type"] == "cyclic"
+        assert patches[f"{a}min"]["neighbourPatch"] == f"{a}max"
+        assert patches[f"{a}max"]["neighbourPatch"] == f"{a}min"
+    assert patches["ymin"]["type"] == patches["ymax"]["type"] == "wall"
+    from scour.foam import render_fields
+    roles = {p[0]: p[1] for p in render_foam.box_patches(c.domain)}
+    bcs = render_fields.boundary_fields(roles, "laminar", wall_velocity={
+        p[0]: p[3] for p in render_foam.box_patches(c.domain) if p[3]})
+    assert bcs["U"]["ymax"]["type"] == "fixedValue"
+    assert "0.05" in str(bcs["U"]["ymax"]["value"])
+    assert bcs["U"]["xmin"] == bcs["p"]["zmax"] == {"type": "cyclic"}
+    assert bcs["p"]["ymin"] == {"type": "zeroGradient"}
+
+
+def test_a_still_closed_box_is_one_wall_patch(tmp_path):
+    c = case_mod.load(ROOT / "cases" / "script-box", ["scene.kind=none"])
+    assert render_foam.box_patches(c.domain) == [
+        ("walls", "wall", list(render_foam.BOX_FACES.values()), None)]
