@@ -239,7 +239,9 @@ def main(argv=None) -> int:
     b.add_argument("--grains", help="exchange: grain counts, comma-separated "
                                     "(default 1000,10000,100000)")
     b.add_argument("--case", help="settling: E1, E2, E3, E4 or all (default: E4 and E1); "
-                                  "stability: the base case (default settling_cloud, shrunk)")
+                                  "stability: the base case (default settling_cloud, shrunk); "
+                                  "paper --accuracy: scour-paper-tiny (default) or "
+                                  "scour-paper-medium")
     b.add_argument("--quick", action="store_true",
                    help="stability: the short sweep (a few minutes) instead of the full one")
     b.add_argument("--out", help="output folder (default runs/bench-<what>)")
@@ -261,7 +263,8 @@ def main(argv=None) -> int:
                    help="settling: the fluid solver's stopping rules against the trajectory "
                         "(--case, default E4 and E1), each against the tightest")
     b.add_argument("--accuracy", action="store_true",
-                   help="paper: the skips against full runs on scour-paper-tiny, --seeds seeds")
+                   help="paper: the skips against full runs on scour-paper-tiny (or --case), "
+                        "--seeds seeds")
     b.add_argument("--seeds", type=int, default=4,
                    help="paper --accuracy: bed seeds 1..N, each with and without the skips "
                         "(default 4; at least 2: the spread is the full runs' range)")

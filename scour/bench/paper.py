@@ -135,9 +135,13 @@ def command(args) -> int:
         if not 2 <= args.seeds <= ACCURACY_SEEDS_MAX:
             raise case_mod.CaseError(f"--seeds = {args.seeds}: allowed range [2, {ACCURACY_SEEDS_MAX}] "
                             f"(the spread needs two full runs at least)")
+        name = args.case or ACCURACY_CASE
+        if name not in ACCURACY_CASES:
+            raise case_mod.CaseError(f"bench paper --accuracy --case {name!r}: one of "
+                                     f"{', '.join(ACCURACY_CASES)}")
         out = Path(args.out or "runs/bench-paper-accuracy")
         a = accuracy(out, over, args.stretch if args.stretch is not None else 0.03,
-                     reuse=args.reuse, seeds=tuple(range(1, args.seeds + 1)))
+                     reuse=args.reuse, seeds=tuple(range(1, args.seeds + 1)), case_name=name)
         write_json(out / "accuracy.json", a)
         write_text(out / "accuracy.md", accuracy_table(a) + "\n")
         print(accuracy_table(a))
@@ -165,6 +169,8 @@ def command(args) -> int:
 
 # ---------------------------------------------------------------- accuracy of the skips
 ACCURACY_CASE = "scour-paper-tiny"
+# the other case the bench takes (--case): the same rules around a 2.5x larger pile
+ACCURACY_CASES = (ACCURACY_CASE, "scour-paper-medium")
 ACCURACY_SEEDS = (1, 2, 3, 4)
 ACCURACY_SEEDS_MAX = 20
 NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false",
@@ -193,20 +199,26 @@ def _change_inside_outside(run_dir: Path, radius_m: float) -> dict:
         d = np.where(region & np.isfinite(dz), dz, np.nan)
         out[f"{name}_max_scour_m"] = float(max(0.0, -np.nanmin(d)))
         out[f"{name}_change_rms_m"] = float(np.sqrt(np.nanmean(d ** 2)))
+    # where inside the radius a gap sits: the mean change ahead of the pile, beside it
+    # and behind it (angle from the flow direction; a diagnostic, not in the verdict)
+    a = np.degrees(np.abs(np.arctan2(Y - p.y_m, X - p.x_m)))
+    for name, sector in (("front", a > 135), ("side", (a >= 45) & (a <= 135)), ("back", a < 45)):
+        d = np.where((r < radius_m) & sector & np.isfinite(dz), dz, np.nan)
+        out[f"inside_{name}_mean_change_m"] = float(np.nanmean(d))
     return out
 
 
 def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
-             seeds=ACCURACY_SEEDS) -> dict:
-    """scour-paper-tiny with the skips and without, on bed seeds 1..n: the bed change and
-    the scour metrics of each pair against the seed-to-seed spread of the full runs
-    (their range: max - min over the seeds)."""
+             seeds=ACCURACY_SEEDS, case_name=ACCURACY_CASE) -> dict:
+    """case_name (scour-paper-tiny by default) with the skips and without, on bed seeds
+    1..n: the bed change and the scour metrics of each pair against the seed-to-seed
+    spread of the full runs (their range: max - min over the seeds)."""
     from scour.core import files
     from scour.launch import prepare, run
     rows = []
     for seed in seeds:
         for label, extra in (("skips", []), ("full", NO_SKIPS)):
-            c = stretch_case(ACCURACY_CASE, list(overrides) + extra + [f"scene.seed={seed}"],
+            c = stretch_case(case_name, list(overrides) + extra + [f"scene.seed={seed}"],
                              stretch_s)
             run_dir = out / f"seed{seed}-{label}"
             if not (reuse and (run_dir / "metrics.json").exists()):
@@ -230,7 +242,7 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
         verdict[k] = {"seed_spread": spread, "skips_minus_full": diffs,
                       "within_spread": all(d <= spread for d in diffs)}
     speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in seeds]
-    return {"case": ACCURACY_CASE, "stretch_s": stretch_s, "seeds": list(seeds),
+    return {"case": case_name, "stretch_s": stretch_s, "seeds": list(seeds),
             "rows": rows, "verdict": verdict,
             "speedup": speed}
 
@@ -252,4 +264,11 @@ def accuracy_table(a: dict) -> str:
                      f"spread {v['seed_spread']:.3g}: "
                      f"{'within' if v['within_spread'] else 'NOT within'}")
     lines.append(f"- wall time full / skips: {', '.join(f'{s:.2f}x' for s in a['speedup'])}")
+    lines.append("- inside R, mean bed change ahead / beside / behind the pile (um), skips vs full:")
+    for seed in a["seeds"]:
+        pair = {r["setting"]: r for r in a["rows"] if r["seed"] == seed}
+        lines.append(f"  - seed {seed}: " + ", ".join(
+            f"{1e6 * pair['skips'][f'inside_{s}_mean_change_m']:+.0f} vs "
+            f"{1e6 * pair['full'][f'inside_{s}_mean_change_m']:+.0f}"
+            for s in ("front", "side", "back")))
     return "\n".join(lines)

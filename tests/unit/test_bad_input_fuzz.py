@@ -416,6 +416,7 @@ def test_wrong_paths_every_command(calls, tmp_path):
                  ["bench", "settling", "--repeat", "0"],
                  ["bench", "settling", "--case", "E5"],
                  ["bench", "settling", "--tolerances", "--case", "E5"],
+                 ["bench", "paper", "--accuracy", "--case", "scour-demo"],
                  ["bench", "exchange", "--grains", "abc"],
                  ["bench", "exchange", "--grains", "1e400"],
                  ["bench", "exchange", "--set", "grains.diameter_m=abc"],

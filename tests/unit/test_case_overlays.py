@@ -95,8 +95,8 @@ def test_base_must_be_a_string(tmp_path):
 def test_every_sand_bed_case_names_the_shared_base():
     sand = sorted(d.name for d in CASES.iterdir() if (d / "case.toml").exists()
                   and case_mod.load(d).scene.kind == "sand_bed")
-    assert sand == ["scour-demo", "scour-paper", "scour-paper-tiny", "scour-study-base",
-                    "scour-tiny"]
+    assert sand == ["scour-demo", "scour-paper", "scour-paper-medium", "scour-paper-tiny",
+                    "scour-study-base", "scour-tiny"]
     for name in sand:
         # directly, or through another case that does (scour-paper-tiny: scour-paper)
         path = CASES / name / "case.toml"
