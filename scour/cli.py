@@ -34,8 +34,19 @@ def _say(lines) -> None:
         print(line, flush=True)
 
 
+def _check_inflow(c) -> None:
+    """The pile channel's inflow is built when the fluid case is written (scour.foam, a
+    layer above the case's checks): `scour check` and `scour run` build it first, so a
+    current with no log layer is refused before anything is launched."""
+    if c.domain.kind == "pile_channel":
+        from scour.foam.render_foam import channel_inflow
+        channel_inflow(c)
+
+
 def cmd_check(args) -> int:
-    _say(describe.check_lines(_load(args)))
+    c = _load(args)
+    _check_inflow(c)
+    _say(describe.check_lines(c))
     return 0
 
 
@@ -51,6 +62,7 @@ def cmd_run(args) -> int:
             if not args.case:
                 raise case_mod.CaseError("scour run needs a case (or --resume RUN_DIR)")
             c = _load(args)
+            _check_inflow(c)
             out = prepare.check_out(args.out if args.out else _default_out(c.name))
             _say(describe.launch_lines(c, out))
             rec = run.launch(c, out)

@@ -184,13 +184,17 @@ ACCURACY_METRICS = ("max_scour_depth_m", "scour_hole_volume_m3", "max_deposition
                     "outside_change_rms_m")
 
 
-def _change_inside_outside(run_dir: Path, radius_m: float) -> dict:
-    """Maximum scour and RMS of the bed change (last snapshot - t = 0) over the columns
-    within radius_m of the pile axis and beyond it."""
+def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0) -> dict:
+    """Maximum scour and RMS of the bed change (last snapshot - the one at t_from_s) over
+    the columns within radius_m of the pile axis and beyond it."""
     import numpy as np
     from postproc.bed import BedRun
     bed = BedRun(run_dir)
-    dz = bed.dz(bed.surface(bed.names[-1]))
+    at = [n for n in bed.names if abs(bed.time_of(n) - t_from_s) < 1e-9]
+    if not at:
+        raise case_mod.CaseError(f"{run_dir}: no grain snapshot at t = {t_from_s:g} s, where "
+                                 f"the skips start (run.write_interval_s must divide it)")
+    dz = bed.surface(bed.names[-1]) - bed.surface(at[0])
     g, p = bed.grid, bed.pile
     X, Y = np.meshgrid(g.xc, g.yc)
     r = np.hypot(X - p.x_m, Y - p.y_m)
@@ -216,6 +220,11 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
     from scour.core import files
     from scour.launch import prepare, run
     rows = []
+    # The bed change is compared from where the skips start, the release or, with
+    # scene.sleep_delay_s, that much later: until then both runs integrate the same bed
+    # (the full run's t = 0 surface equals its release's: the spin-up holds the bed)
+    skip = stretch_case(case_name, list(overrides), stretch_s)
+    t_from = skip.scene.spinup_time_s + skip.scene.sleep_delay_s
     for seed in seeds:
         for label, extra in (("skips", []), ("full", NO_SKIPS)):
             c = stretch_case(case_name, list(overrides) + extra + [f"scene.seed={seed}"],
@@ -231,7 +240,8 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
                    "grains": m["grains_initial"]}
             row.update({k: m["bed"][k] for k in ACCURACY_METRICS[:3]})
             # the radius of the skipped runs (the full runs set no sleeping, not another radius)
-            row.update(_change_inside_outside(run_dir, c.scene.sleep_exclusion_radius_m))
+            row.update(_change_inside_outside(run_dir, skip.scene.sleep_exclusion_radius_m,
+                                              t_from))
             rows.append(row)
     get = {(r["seed"], r["setting"]): r for r in rows}
     verdict = {}
@@ -243,6 +253,7 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
                       "within_spread": all(d <= spread for d in diffs)}
     speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in seeds]
     return {"case": case_name, "stretch_s": stretch_s, "seeds": list(seeds),
+            "change_from_t_s": t_from,
             "rows": rows, "verdict": verdict,
             "speedup": speed}
 
@@ -258,6 +269,8 @@ def accuracy_table(a: dict) -> str:
                      f"{1e3 * r['inside_max_scour_m']:.4f} / {1e3 * r['inside_change_rms_m']:.4f} | "
                      f"{1e3 * r['outside_max_scour_m']:.4f} / {1e3 * r['outside_change_rms_m']:.4f} |")
     lines.append("")
+    lines.append(f"- bed change (inside / outside R) from t = {a['change_from_t_s']:g} s, where "
+                 f"the skips start, to the end")
     for k, v in a["verdict"].items():
         lines.append(f"- {k}: |skips - full| = "
                      f"{', '.join(f'{d:.3g}' for d in v['skips_minus_full'])} against the seed "

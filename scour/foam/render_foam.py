@@ -12,7 +12,7 @@ from pathlib import Path
 from PyFoam.Basics.DataStructures import DictProxy, Vector
 from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
 
-from scour.case import Case
+from scour.case import Case, CaseError
 from scour.core.atomic import write_text
 
 from . import block_mesh, render_fields
@@ -265,6 +265,27 @@ def write_decomposition(fluid_dir: Path, ranks: int) -> None:
     })
 
 
+def _bed_top_m(case: Case) -> float:
+    """Over a sand bed the current runs above the bed surface; the inlet faces in the
+    bed get no inflow (the bed is held by the DEM's upstream wall)."""
+    return case.scene.bed_thickness_m if case.scene.kind == "sand_bed" else 0.0
+
+
+def channel_inflow(case: Case):
+    """The pile channel's log-law inflow over the water depth, or a CaseError naming
+    flow.mean_velocity_m_s when that current has no log layer (too slow, too shallow
+    or too viscous for a turbulent channel flow). `scour check` asks it too."""
+    from . import inflow_profile
+    H = case.domain.max_m[2] - _bed_top_m(case)
+    try:
+        return inflow_profile.LogLawInflow(V_m_s=case.flow.mean_velocity_m_s, H_m=H,
+                                           nu_m2_s=case.fluid.nu_m2_s)
+    except ValueError as e:
+        raise CaseError(f"flow.mean_velocity_m_s = {case.flow.mean_velocity_m_s:g} m/s over "
+                        f"the {H:g} m water depth is no turbulent channel flow for the "
+                        f"log-law inflow ({e}); raise the velocity or the depth") from None
+
+
 def write_fields(case: Case, fluid_dir: Path) -> None:
     """0/ of the fluid case (needs constant/polyMesh for a pile channel's inlet)."""
     fluid_dir = Path(fluid_dir)
@@ -276,12 +297,8 @@ def write_fields(case: Case, fluid_dir: Path) -> None:
         return
     from . import inflow_profile
 
-    # Over a sand bed the current runs above the bed surface z_b; the inlet faces
-    # in the bed get no inflow (the bed is held by the DEM's upstream wall).
-    z_b = case.scene.bed_thickness_m if case.scene.kind == "sand_bed" else 0.0
-    prof = inflow_profile.LogLawInflow(V_m_s=case.flow.mean_velocity_m_s,
-                                       H_m=case.domain.max_m[2] - z_b,
-                                       nu_m2_s=case.fluid.nu_m2_s)
+    z_b = _bed_top_m(case)
+    prof = channel_inflow(case)
     faces = inflow_profile.read_patch_faces(fluid_dir)
     inflow = inflow_profile.inlet_values_above(prof, faces, z_b)
     render_fields.write_fields(_write, fluid_dir, PILE_ROLES, model, inflow,

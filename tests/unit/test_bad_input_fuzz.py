@@ -434,6 +434,9 @@ def test_wrong_paths_every_command(calls, tmp_path):
                  ["check", "stokes_settling", "--fluid-ranks", "0"],
                  ["check", "stokes_settling", "--end-time", "nan"],
                  ["check", "stokes_settling", "--end-time", "-1"],
+                 ["check", "scour-paper-tiny", "--set", "flow.mean_velocity_m_s=0.005"],
+                 ["run", "scour-paper-tiny", "--set", "flow.mean_velocity_m_s=0.005",
+                  "--out", tmp_path / "slow"],
                  ["check", "stokes_settling", "--set", "fluid.rho_kg_m3=1" + "0" * 5000],
                  ["check", "stokes_settling", "--set", "fluid.rho_kg_m3=" + "[" * 5000]):
         refused(calls, argv, name="paths")
