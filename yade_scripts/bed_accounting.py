@@ -65,12 +65,20 @@ class BedAccount:
                 "balanced": n + self.removed + self.lost == self.initial}
 
     def snapshot(self, t):
-        rows = ["id,x_m,y_m,z_m,r_m"]
-        for b in O.bodies:
-            if b is None or not isinstance(b.shape, Sphere):
-                continue
-            p = b.state.pos
-            rows.append(f"{b.id},{p[0]!r},{p[1]!r},{p[2]!r},{b.shape.radius!r}")
-        name = f"{round(t, 6):g}.csv"
-        write_text(os.path.join(self.dir, name), "\n".join(rows) + "\n")
-        return name
+        return write_snapshot(self.dir, t)
+
+
+def write_snapshot(folder, t):
+    """folder/<t>.csv: every sphere of the scene (id, x_m, y_m, z_m, r_m), written
+    atomically; returns the file's name. A scene without bed accounts (a user's
+    script through scour_yade.recorder) writes the same file."""
+    os.makedirs(folder, exist_ok=True)
+    rows = ["id,x_m,y_m,z_m,r_m"]
+    for b in O.bodies:
+        if b is None or not isinstance(b.shape, Sphere):
+            continue
+        p = b.state.pos
+        rows.append(f"{b.id},{p[0]!r},{p[1]!r},{p[2]!r},{b.shape.radius!r}")
+    name = f"{round(t, 6):g}.csv"
+    write_text(os.path.join(folder, name), "\n".join(rows) + "\n")
+    return name

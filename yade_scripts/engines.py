@@ -5,7 +5,7 @@ from yadeimport import (ForceResetter, InsertionSortCollider, Bo1_Sphere_Aabb, B
                         Bo1_Facet_Aabb, InteractionLoop, Ig2_Sphere_Sphere_ScGeom,
                         Ig2_Wall_Sphere_ScGeom, Ig2_Facet_Sphere_ScGeom,
                         Ip2_ViscElMat_ViscElMat_ViscElPhys, Law2_ScGeom_ViscElPhys_Basic,
-                        NewtonIntegrator, PyRunner, O)
+                        NewtonIntegrator, O)
 
 
 def dem_engines(case):
@@ -34,16 +34,13 @@ def contacts_needed():
     return len(O.bodies) > 1
 
 
-def coupled_engines(case, foam_coupling, before_exchange, monitor, progress_s):
+def coupled_engines(case, foam_coupling, guard, monitor, progress):
     """Insert the coupling after the contacts, before the integrator.
 
-    before_exchange runs on exchange iterations just ahead of FoamCoupling, the
-    only moment the coupled id list may change (protocol spec 3.8).
+    guard, monitor and progress are the caller's PyRunners: guard runs on exchange
+    iterations just ahead of FoamCoupling, the only moment the coupled id list may
+    change (protocol spec 3.8); monitor after the integrator; progress last.
     """
-    N = case["coupling"]["dem_steps_per_exchange"]
     eng = dem_engines(case)
-    guard = PyRunner(command=before_exchange, iterPeriod=N, initRun=False, label="guard")
-    mon = PyRunner(command=monitor, iterPeriod=N, initRun=True, label="monitor")
-    prog = PyRunner(command="progress()", realPeriod=progress_s, label="progress")
     k = len(eng) - 1          # the coupling goes just before the integrator
-    return eng[:k] + [guard, foam_coupling] + eng[k:] + [mon, prog]
+    return eng[:k] + [guard, foam_coupling] + eng[k:] + [monitor, progress]
