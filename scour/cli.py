@@ -86,10 +86,21 @@ def cmd_fluid_case(args) -> int:
 
 def cmd_yade(args) -> int:
     from scour.launch import user_script
-    out = Path(args.out) if args.out else _default_out(Path(args.script).stem)
-    rec, warnings = user_script.run_script(Path(args.script), args.script_args, args.fluid,
-                                           _fluid_overrides(args), out,
-                                           echo=lambda m: print(m, flush=True))
+    if args.resume:
+        if args.script or args.fluid or args.out or args.set or args.fluid_ranks \
+                or args.script_args:
+            raise case_mod.CaseError("scour yade --resume RUN takes the run folder alone: the "
+                                     "script, its arguments and the fluid are the run's own")
+        out = Path(args.resume)
+        rec, warnings = user_script.resume_script(out)
+    else:
+        if not args.script or not args.fluid:
+            raise case_mod.CaseError("scour yade needs a SCRIPT and --fluid CASE_OR_DIR (or "
+                                     "--resume RUN)")
+        out = Path(args.out) if args.out else _default_out(Path(args.script).stem)
+        rec, warnings = user_script.run_script(Path(args.script), args.script_args, args.fluid,
+                                               _fluid_overrides(args), out,
+                                               echo=lambda m: print(m, flush=True))
     for w in warnings:
         print(f"[yade] WARNING {w}", flush=True)
     print(f"[yade] done: rc {rec['returncode']}, wall {rec['wall_s']:.1f} s; logs "
@@ -113,6 +124,12 @@ def cmd_validate(args) -> int:
     return rigid_pile.command(args)
 
 
+def _or_dash(v, fmt=".3g") -> str:
+    """A measure that may be undefined (None: e.g. no far field beside a bed that fills
+    the channel), as the run's own summary prints it."""
+    return "-" if v is None else format(v, fmt)
+
+
 def cmd_export_bed(args) -> int:
     from postproc import bed
     res = bed.export_bed(Path(args.run_dir), formats=args.format, times=args.times)
@@ -120,7 +137,7 @@ def cmd_export_bed(args) -> int:
     print(f"[export-bed] {res['out_dir']}: {len(res['files'])} files for t = "
           f"{', '.join(str(t) for t in res['times'])}; max scour "
           f"{m['max_scour_depth_m']:.4g} m at {m['max_scour_location_m']}, far-field change "
-          f"{m['far_field_bed_change_m']:.3g} m")
+          f"{_or_dash(m['far_field_bed_change_m'])} m")
     if args.paper_figures:
         from postproc import paper_figures
         for f in paper_figures.write_all(Path(args.run_dir)):
@@ -186,10 +203,14 @@ def main(argv=None) -> int:
                    help="override a case value (repeatable)")
     f.set_defaults(fn=cmd_fluid_case)
     y = sub.add_parser("yade", help="run your own YADE script (FoamCoupling) against scourFoam")
-    y.add_argument("script", help="the YADE script (from yadeimport import *; initMPI(); ...); "
-                                  "its own arguments go after --")
-    y.add_argument("--fluid", required=True,
+    y.add_argument("script", nargs="?",
+                   help="the YADE script (from yadeimport import *; initMPI(); ...); "
+                        "its own arguments go after --")
+    y.add_argument("--fluid",
                    help="a case (name, folder or TOML) or a folder written by scour fluid-case")
+    y.add_argument("--resume", metavar="RUN",
+                   help="continue a killed script run from its newest checkpoint (a script "
+                        "using scour_yade.checkpointer)")
     y.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K")
     y.add_argument("--out", help="run directory (default runs/<script>-<time>)")
     y.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",

@@ -124,7 +124,11 @@ def analyse(run_dir, released_only=False) -> dict:
     ex, steps, parts = fl["exchanges"], fl["steps"], fl["solve_parts"]
     if len(parts) != len(steps):
         parts = []                    # a log from before the split: no split
-    if case.fluid_only:
+    # a user's script run (`scour yade`) reads its case as a fluid (scene.kind none) but
+    # is coupled: run.json says which the run was
+    rec = files.read_json(run_dir / "run.json", "run record") \
+        if (run_dir / "run.json").exists() else {}
+    if rec.get("fluid_only", case.fluid_only):
         return _fluid_only(case, steps)
     timing_path = run_dir / "yade" / "timing.json"
     if not timing_path.exists():

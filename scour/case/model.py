@@ -140,6 +140,15 @@ class Case:
         return velocity_limit_m_s(self)
 
     @property
+    def bed_top_m(self) -> float:
+        """The top of the sand bed the channel's current runs over (m; 0: none): a
+        sand_bed scene's, and also a fluid case's written for a user's script that
+        deposits the bed itself (`scour fluid-case` of a bed case, scene.kind none)."""
+        if self.domain.kind != "pile_channel":
+            return 0.0
+        return self.scene.bed_thickness_m
+
+    @property
     def fluid_only(self) -> bool:
         """No grains: the solver runs alone (no YADE process, no MPI peer)."""
         return self.scene.kind == "none"

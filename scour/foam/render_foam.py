@@ -144,7 +144,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "purgeWrite": 0,
         "writeFormat": "ascii",
         # sand beds restart from written fields: full double precision
-        "writePrecision": 17 if case.scene.kind == "sand_bed" else 10,
+        "writePrecision": 17 if case.scene.kind == "sand_bed" or case.bed_top_m > 0 else 10,
         "writeCompression": "off",
         "timeFormat": "general",
         "timePrecision": 10,
@@ -277,13 +277,14 @@ def write_fields(case: Case, fluid_dir: Path) -> None:
     from . import inflow_profile
 
     # Over a sand bed the current runs above the bed surface z_b; the inlet faces
-    # in the bed get no inflow (the bed is held by the DEM's upstream wall).
-    z_b = case.scene.bed_thickness_m if case.scene.kind == "sand_bed" else 0.0
+    # in the bed get no inflow (the bed is held by the DEM's upstream wall). The bed
+    # may be a user's script's (scene.kind none): the fluid needs only its top.
+    z_b = case.bed_top_m
     prof = inflow_profile.LogLawInflow(V_m_s=case.flow.mean_velocity_m_s,
                                        H_m=case.domain.max_m[2] - z_b,
                                        nu_m2_s=case.fluid.nu_m2_s)
     faces = inflow_profile.read_patch_faces(fluid_dir)
     inflow = inflow_profile.inlet_values_above(prof, faces, z_b)
     render_fields.write_fields(_write, fluid_dir, PILE_ROLES, model, inflow,
-                               at_rest=case.scene.kind == "sand_bed",
+                               at_rest=z_b > 0,
                                crossflow=case.flow.initial_crossflow_m_s)

@@ -57,6 +57,13 @@ def resume(run_dir: Path, echo=True) -> dict:
     if case.scene.kind != "sand_bed":
         raise case_mod.CaseError(f"{run_dir} is a {case.scene.kind!r} run: only a sand-bed run "
                                  f"(scene.kind = 'sand_bed') writes checkpoints to resume from")
+    return continue_run(run_dir, case, echo=echo)
+
+
+def continue_run(run_dir: Path, case, echo=True, yade_argv=None) -> dict:
+    """The launch of a resume: both sides from the newest checkpoint they hold whole
+    (everything beyond it dropped), the fluid from its latest time. yade_argv: a user's
+    script run (`scour yade --resume`), launched again with its own argv."""
     yname, fname, t = resume_point(run_dir)
     drop_beyond(run_dir, t)
     fluid = run_dir / "fluid"
@@ -65,4 +72,4 @@ def resume(run_dir: Path, echo=True) -> dict:
     write_text(ctrl, re.sub(r"startFrom\s+\w+;", "startFrom latestTime;", ctrl.read_text()))
     if echo:
         print(f"[scour] resuming {run_dir} at t = {t:g} s", flush=True)
-    return launch(case, run_dir, echo=echo, resume_t=yname)
+    return launch(case, run_dir, echo=echo, resume_t=yname, yade_argv=yade_argv)

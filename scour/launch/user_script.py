@@ -98,6 +98,29 @@ def run_script(script: Path, args, fluid_ref: str, overrides, run_dir: Path, ech
     return rec, script_mistakes.warnings(run_dir, script)
 
 
+def resume_script(run_dir: Path, echo=print):
+    """`scour yade --resume RUN`: a killed script run continued from its newest
+    checkpoint (a script that calls scour_yade.checkpointer and reads the checkpoint
+    back with scour_yade.resume_checkpoint), with the script and arguments run.json
+    recorded; (run.json's record, warnings)."""
+    import json
+    from scour.core.paths import existing_run
+    from . import resume, script_mistakes
+    run_dir = existing_run(run_dir, "scour yade --resume").resolve()
+    try:
+        argv = json.loads((run_dir / "run.json").read_text()).get("yade_script")
+    except (OSError, ValueError) as e:
+        raise case_mod.CaseError(f"scour yade --resume {run_dir}: run.json unreadable ({e})")
+    if not argv:
+        raise case_mod.CaseError(f"scour yade --resume {run_dir}: not a scour yade run (its "
+                                 f"run.json names no script): resume it with scour run --resume")
+    if not Path(argv[1]).is_file():
+        raise case_mod.CaseError(f"scour yade --resume {run_dir}: the script {argv[1]} is gone")
+    case = case_mod.load(run_dir / CASE_FILE)
+    rec = resume.continue_run(run_dir, case, echo=bool(echo), yade_argv=argv)
+    return rec, script_mistakes.warnings(run_dir, Path(argv[1]))
+
+
 GUARD = YADE_SCRIPTS / "script_guard.py"
 
 
@@ -117,12 +140,13 @@ def env_lines(fluid_dir: str = "FLUID_CASE_DIR", K: int = 1,
     yadeimport_link()
     foam_env()                      # refuses a missing build with its one-line message
     par = " -parallel" if K > 1 else ""
-    pythonpath = f"{BUILD / 'yadeimport'}:{ROOT}"
+    # yade_scripts/ too: `import scour_yade` (the library; scour yade's guard has it)
+    pythonpath = f"{BUILD / 'yadeimport'}:{ROOT}:{YADE_SCRIPTS}"
     return [
         "# the environment of a coupled job YADE : scourFoam (paste it, or eval \"$(scour env)\")",
         "# OpenFOAM v1912 and our build (scourFoam, libyadeCoupling, the split Pstream):",
         f"source {shlex.quote(str(BUILD / 'foam_env.sh'))}",
-        "# `from yadeimport import *` in the script (YADE as a module, yade-double):",
+        "# `from yadeimport import *` (YADE as a module, yade-double) and `import scour_yade`:",
         f"export PYTHONPATH={shlex.quote(pythonpath)}",
         "# Open MPI as root; waiting ranks yield their core:",
         "export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
