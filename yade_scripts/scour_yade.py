@@ -9,13 +9,15 @@ sys.path; by hand, `scour env` does):
 
     import scour_yade as sy
     case = sy.load_case()                     # the run's case.json ($SCOUR_CASE)
+    grains = sy.deposited_bed(case)           # cached; first (it deposits in a scene of its own)
     mat = sy.grain_material(case)             # the case's grains, or your own material
-    ids = sy.add_bed(case, mat, sy.deposited_bed(case))   # cached deposition
+    coupled, frozen = sy.add_bed(case, mat, grains)
     sy.add_pile(case, mat); sy.add_channel_walls(case, mat)
+    ids = coupled + frozen
     O.dt = case["derived"]["dt_dem_s"]
     fc = sy.coupling_engine(case, ids)        # FoamCoupling from [coupling]
     run = sy.CoupledRun(case, fc)             # what the parts below share
-    sy.coupled_engines(run)                   # or your own list with run.guard_engine() ...
+    sy.coupled_engines(run)                   # or your own list, sy.guard(run) in a sy.runner
     sy.bed_account(run); sy.recorder(run)     # outlet, grain balance, grains/<t>.csv
     sy.run_to_end(run); sy.finish(run); sy.end_mpi(run)
 
@@ -26,6 +28,7 @@ global of the script is named.
 
 Function                     what it does
 load_case(ref=None)          the resolved case dict: $SCOUR_CASE, a case.json, a case name/TOML
+resume_checkpoint()          $SCOUR_RESUME_T's checkpoint loaded into O, its counters (or None)
 CoupledRun(case, fc)         the state the engines share (counts, held grains, clocks)
 grain_material(case)         the case's grain material (ViscElMat; added mass in the density)
 build_scene(case)            the case's own scene ([scene].kind), coupled ids
@@ -41,9 +44,15 @@ spin_up(run, ids)            hold the bed while the current develops, release it
 freezing(run)                deep-bed freezing and sleeping (scene.frozen_depth_m, sleep_*)
 checkpointer(run)            the checkpoint engine (scene + counters) at the fluid's writes
 blowup_guard(run)            stop on a non-finite or exploding grain, naming it
+probe_trajectory(run, ids)   yade/trajectory.csv of the first grain (single-sphere cases)
 run_to_end(run)              O.run to run.end_time_s under engine timing
 finish(run)                  timing.json, the last sweep and snapshot
 end_mpi(run)                 end the fluid (killMPI() or a negative count)
+abort_mpi(e)                 a failed YADE side: say why, MPI_Abort (the fluid would wait)
+runner(fn, label, ...)       a PyRunner calling fn, for a script's own engines too
+
+Set O.dt = case["derived"]["dt_dem_s"] (dt_fluid / N): the recorder's and checkpoints'
+periods are counted in exchanges of the case's N DEM steps.
 """
 import functools
 import json

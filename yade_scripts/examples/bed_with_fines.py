@@ -54,8 +54,8 @@ if resumed is None:
     ids = coupled + frozen + fines
     start = {b: tuple(O.bodies[b].state.pos) for b in fines}
 else:
-    ids = resumed["ids"]
-    fines, start = None, None
+    ids = resumed["ids"]       # the scene is the checkpoint's; the fines' start is on file
+    start = None
 
 O.dt = case["derived"]["dt_dem_s"]         # dt_fluid / N: the fluid's clock and YADE's agree
 fc = sy.coupling_engine(case, ids)          # FoamCoupling from the case's [coupling]
@@ -91,8 +91,10 @@ result = {"fines": len(start), "in_scene": len(left),
           "grain_balance": run.bed.counts()}
 with open(os.path.join(run.out, "fines.json"), "w") as fh:
     json.dump(result, fh, indent=1)
-sy.log(f"fines: {len(left)} of {len(start)}, moved {1e3 * result['mean_dx_m']:.2f} mm "
-       f"downstream on average, now {1e3 * (result['mean_z_m'] - T):.2f} mm above the bed "
-       f"top (started {1e3 * (result['z_start_m'] - T):.2f} mm), fastest "
-       f"{result['max_speed_m_s']:.3g} m/s (d = {2e3 * O.bodies[left[0]].shape.radius:.2f} mm)")
+sy.log(f"fines: {len(left)} of {len(start)} (d = {2e3 * O.bodies[left[0]].shape.radius:.2f} mm) "
+       f"moved {1e3 * result['mean_dx_m']:.2f} mm downstream on average (the least "
+       f"{1e3 * result['min_dx_m']:.2f} mm); their centres from the bed top: "
+       f"{1e3 * (result['z_start_m'] - T):+.2f} mm at the start, "
+       f"{1e3 * (result['mean_z_m'] - T):+.2f} mm now (mean); fastest "
+       f"{result['max_speed_m_s']:.3g} m/s")
 sy.end_mpi(run)                             # killMPI(): the fluid ends too
