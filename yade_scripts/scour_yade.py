@@ -136,6 +136,7 @@ class CoupledRun:
         self.T0 = time.time()
         self.lost = set()          # un-coupled grains of a scene without bed accounts
         self.bed = None            # bed_accounting.BedAccount
+        self.recording = False     # recorder(): finish() writes the last snapshot
         self.freezer = None        # freezing.Freezer
         self.idle = None           # idle_sleep.YadeIdleSleep
         self.blowup = None         # blowup.BlowupGuard
@@ -426,6 +427,7 @@ def recorder(run):
     (id, x_m, y_m, z_m, r_m of every sphere; what `scour export-bed` reads),
     grain_balance.json with bed accounts, and the bed surface of the snapshot.
     `finish` adds yade/timing.json (what `scour bench profile` reads)."""
+    run.recording = True
     O.engines = O.engines + [runner(lambda: snapshot(run), "snapshot",
                                     iterPeriod=run.write_every(), initRun=True)]
 
@@ -719,7 +721,7 @@ def finish(run):
         run.traj.close()
     if run.bed is not None:
         run.bed.sweep(log)
-    if run.bed is not None or "snapshot" in _HOOKS:
+    if run.recording:
         snapshot(run)
     if run.bed is not None:
         write_json(os.path.join(run.out, "grain_balance.json"), run.bed.counts())
