@@ -20,6 +20,7 @@ def check(case) -> None:
     if case.fluid_only:
         _check_fluid_only(case)
         return
+    _check_one_circular_pile(case)
     c, g = case.coupling, case.grains
     # First: a unit slip in the fluid shows here before it upsets the time steps.
     exp_re = case.scene.expected_Re
@@ -168,6 +169,22 @@ def _check_channel(case) -> None:
         raise CaseError("flow.mean_velocity_m_s = 0: a pile channel needs a current, "
                         "allowed range (0, 100] m/s")
     case.pile_mesh()   # the mesh's own range and fit checks, with numbers
+
+
+def _check_one_circular_pile(case) -> None:
+    """A square pier and tandem piles are meshed for the fluid (scour fluid-case, a
+    user's script through scour yade), but scour run's own grain side (the pile's
+    facets, the bed deposited around it, freezing and sleep circles in
+    yade_scripts/) and the bed measures (postproc/bed/) know one circular pile."""
+    p = case.pile
+    if case.domain.kind != "pile_channel" or (p.shape == "circle" and p.count == 1):
+        return
+    key, value = ("pile.shape", repr(p.shape)) if p.shape != "circle" else ("pile.count", p.count)
+    raise CaseError(f"{key} = {value} with scene.kind = {case.scene.kind!r}: scour run's "
+                    f"grains and bed measures know one circular pile only (allowed here: "
+                    f"pile.shape = 'circle', pile.count = 1); for a square pier or two piles "
+                    f"write the fluid with scour fluid-case and couple your own YADE script "
+                    f"with scour yade (docs/user-scripts.md)")
 
 
 def _check_fluid_only(case) -> None:

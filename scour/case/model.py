@@ -107,7 +107,8 @@ class Case:
                         square_half_width_over_D=p.square_half_width_over_D,
                         radial_grading=p.radial_grading, nz=p.nz, z_grading=p.z_grading,
                         n_upstream=p.n_upstream, n_downstream=p.n_downstream,
-                        n_side=p.n_side)
+                        n_side=p.n_side, shape=p.shape, count=p.count,
+                        spacing_m=p.spacing_m, n_between=p.n_between)
 
     @property
     def n_cells(self) -> int:
@@ -129,7 +130,9 @@ class Case:
             return 0
         W = self.domain.max_m[1] - self.domain.min_m[1]
         vol = (s.bed_x_range_m[1] - s.bed_x_range_m[0]) * W * s.bed_thickness_m
-        vol -= math.pi * 0.25 * self.pile.diameter_m ** 2 * s.bed_thickness_m
+        D = self.pile.diameter_m
+        vol -= (self.pile.count * (D * D if self.pile.shape == "square" else math.pi * 0.25 * D * D)
+                * s.bed_thickness_m)
         d = g.diameter_m
         mean_d3 = d ** 3 * (1 + g.diameter_spread ** 2)     # uniform spread, to 2nd order
         return int(0.6 * vol / (math.pi / 6 * mean_d3))

@@ -103,6 +103,12 @@ class PileMesh:
     side_grading: Optional[float] = None
     sides_type: str = "symmetry"       # or "patch" (then a slip BC in 0/)
     top_type: str = "symmetry"         # or "patch"
+    # Added after the one-circle mesh; at these defaults the mesh (and the
+    # blockMeshDict's text, see scour/foam/block_mesh.py) is exactly the old one.
+    shape: str = "circle"              # or "square": side D, faces normal to x and y
+    count: int = 1                     # piles on the centreline: 1, or 2 in tandem
+    spacing_m: float = 0.0             # count = 2: centre to centre along x; 0 for one
+    n_between: int = 8                 # count = 2: x cells between the two O-grid squares
 
     def __post_init__(self):
         check(self)
@@ -122,6 +128,11 @@ class PileMesh:
         return 0.5 * self.W_m
 
     @property
+    def xs_m(self) -> tuple:
+        """The pile axes' x, upstream first (the second ``spacing_m`` behind x_m)."""
+        return tuple(self.x_m + i * self.spacing_m for i in range(self.count))
+
+    @property
     def q(self) -> int:
         """Cells on one side of the square (a quarter of the perimeter)."""
         return self.n_perimeter // 4
@@ -129,12 +140,14 @@ class PileMesh:
 
 # ---- validation -------------------------------------------------------------------
 _INT = {"n_perimeter": (16, 4096), "n_radial": (2, 10000), "nz": (1, 10000),
-        "n_upstream": (1, 100000), "n_downstream": (1, 100000), "n_side": (1, 100000)}
+        "n_upstream": (1, 100000), "n_downstream": (1, 100000), "n_side": (1, 100000),
+        "count": (1, 2), "n_between": (2, 100000)}
 _POS = {"D_m": 100.0, "L_m": 1.0e4, "W_m": 1.0e4, "H_m": 1.0e4}     # (0, hi] m
 _GRADING = {"radial_grading": (1.0, 1000.0), "z_grading": (1.0, 1000.0),
             "upstream_grading": (1.0, 1000.0), "downstream_grading": (1.0, 1000.0),
             "side_grading": (1.0, 1000.0), "square_half_width_over_D": (0.75, 10.0)}
-_CHOICES = {"sides_type": ("symmetry", "patch"), "top_type": ("symmetry", "patch")}
+_CHOICES = {"sides_type": ("symmetry", "patch"), "top_type": ("symmetry", "patch"),
+            "shape": ("circle", "square")}
 
 
 def _bad(name, value, unit, allowed, why="is outside the allowed range", context=""):
@@ -185,17 +198,31 @@ def check(pm: PileMesh) -> None:
             raise PileMeshError(f"PileMesh.{name} = {v!r} is not allowed: must be one of "
                                 f"{', '.join(map(repr, choices))}")
     _finite("x_m", pm.x_m, "m")
+    _finite("spacing_m", pm.spacing_m, "m")
     gap = MIN_GAP_OVER_D * pm.D_m
     a = pm.a_m
-    lo, hi = a + gap, pm.L_m - a - gap
     ctx = (f"(square_half_width_over_D = {pm.square_half_width_over_D!r}, D_m = {pm.D_m!r} m: "
            f"the O-grid square of half-width {a:.6g} m must stay {MIN_GAP_OVER_D} D = "
            f"{gap:.6g} m inside the channel)")
+    if pm.count == 1 and pm.spacing_m != 0.0:
+        _bad("spacing_m", pm.spacing_m, "m", "[0.0, 0.0]",
+             "places a second pile but count = 1: allowed", "(set count = 2 for two piles)")
+    s_lo = 2 * (a + gap)         # the two O-grid squares and a gap each side of the middle
+    if pm.count == 2 and not pm.spacing_m >= s_lo:
+        _fit("spacing_m", pm.spacing_m, s_lo, _POS["L_m"],
+             "leaves no room between the two piles' O-grid squares:",
+             f"(2 (square_half_width_over_D D + {MIN_GAP_OVER_D} D) with "
+             f"square_half_width_over_D = {pm.square_half_width_over_D!r}, D_m = {pm.D_m!r} m)")
+    span = pm.spacing_m * (pm.count - 1)      # first axis to last
+    lo, hi = a + gap, pm.L_m - a - gap - span
     if lo > hi:
-        _fit("L_m", pm.L_m, 2 * (a + gap), _POS["L_m"], "is too short for the pile:", ctx)
+        _fit("L_m", pm.L_m, 2 * (a + gap) + span, _POS["L_m"],
+             "is too short for the pile" + ("s:" if pm.count > 1 else ":"), ctx)
     if not lo <= pm.x_m <= hi:
-        _fit("x_m", pm.x_m, lo, hi, "puts the pile's O-grid outside the channel:",
-             f"for L_m = {pm.L_m!r} m {ctx}")
+        what = ("puts the pile's O-grid outside the channel:" if pm.count == 1 else
+                f"puts the piles' O-grids (the second spacing_m = {pm.spacing_m!r} m "
+                f"behind) outside the channel:")
+        _fit("x_m", pm.x_m, lo, hi, what, f"for L_m = {pm.L_m!r} m {ctx}")
     if pm.W_m < 2 * (a + gap):
         _fit("W_m", pm.W_m, 2 * (a + gap), _POS["W_m"], "is too narrow for the pile:", ctx)
 
@@ -243,11 +270,18 @@ def grading_for_first_cell(length: float, n: int, first: float) -> float:
     return (0.5 * (lo + hi)) ** (n - 1)
 
 
+def _between_counts(pm: PileMesh) -> tuple:
+    """x cells of the two halves of the gap between two O-grid squares (each half is
+    graded from its square towards the middle)."""
+    return pm.n_between // 2, pm.n_between - pm.n_between // 2
+
+
 def outer_gradings(pm: PileMesh) -> dict:
-    """The expansion ratios (far cell / cell next to the square) used for the three
-    outer strips; ``None`` parameters are matched to the ring's outermost cell."""
+    """The expansion ratios (far cell / cell next to the square) used for the outer
+    strips (and, for two piles, each half of the gap between them, ``between_first``
+    and ``between_second``); ``None`` parameters are matched to the ring's outermost cell."""
     h_match = cell_sizes(pm.a_m - pm.R_m, pm.n_radial, pm.radial_grading)[-1]
-    lengths = {"upstream": pm.x_m - pm.a_m, "downstream": pm.L_m - pm.x_m - pm.a_m,
+    lengths = {"upstream": pm.x_m - pm.a_m, "downstream": pm.L_m - pm.xs_m[-1] - pm.a_m,
                "side": pm.y_m - pm.a_m}
     counts = {"upstream": pm.n_upstream, "downstream": pm.n_downstream, "side": pm.n_side}
     out = {}
@@ -255,20 +289,43 @@ def outer_gradings(pm: PileMesh) -> dict:
         given = getattr(pm, f"{key}_grading")
         out[key] = (given if given is not None
                     else grading_for_first_cell(lengths[key], counts[key], h_match))
+    if pm.count == 2:
+        half = 0.5 * (pm.spacing_m - 2 * pm.a_m)
+        for key, n in zip(("between_first", "between_second"), _between_counts(pm)):
+            out[key] = grading_for_first_cell(half, n, h_match)
     return out
 
 
 # ---- counts and resolution -------------------------------------------------------
+def _x_columns(pm: PileMesh) -> list:
+    """The x columns of blocks, inlet to outlet: (kind, x start, x end, cells, grading
+    along +x); kind is "square" for a pile's O-grid column."""
+    q, a, g = pm.q, pm.a_m, outer_gradings(pm)
+    xs = pm.xs_m
+    cols = [("outer", 0.0, xs[0] - a, pm.n_upstream, 1.0 / g["upstream"])]
+    for i, xc in enumerate(xs):
+        cols.append(("square", xc - a, xc + a, q, 1.0))
+        if i + 1 < len(xs):            # the gap to the next pile, fine at both squares
+            mid = 0.5 * (xc + xs[i + 1])
+            n1, n2 = _between_counts(pm)
+            cols.append(("outer", xc + a, mid, n1, g["between_first"]))
+            cols.append(("outer", mid, xs[i + 1] - a, n2, 1.0 / g["between_second"]))
+    cols.append(("outer", xs[-1] + a, pm.L_m, pm.n_downstream, g["downstream"]))
+    return cols
+
+
 def cells_per_layer(pm: PileMesh) -> int:
     q = pm.q
-    ring = pm.n_radial * pm.n_perimeter
-    outer = (pm.n_upstream + q + pm.n_downstream) * (2 * pm.n_side + q) - q * q
+    ring = pm.count * pm.n_radial * pm.n_perimeter
+    nx = sum(c[3] for c in _x_columns(pm))
+    outer = nx * (2 * pm.n_side + q) - pm.count * q * q
     return ring + outer
 
 
 def cell_count(pm: PileMesh) -> int:
-    """nz * (n_radial * n_perimeter + (n_up + q + n_down) (2 n_side + q) - q^2),
-    q = n_perimeter / 4."""
+    """nz * (count n_radial n_perimeter + n_x (2 n_side + q) - count q^2),
+    q = n_perimeter / 4, n_x the x cells of all columns (n_up + q + n_down for one
+    pile; + n_between + q for two)."""
     return pm.nz * cells_per_layer(pm)
 
 
@@ -279,15 +336,20 @@ def first_cell_heights(pm: PileMesh) -> dict:
     ``bed_m``: bed-normal height of the bottom cell layer (the same everywhere).
     ``pile_min_m`` / ``pile_max_m``: pile-normal size of the first ring cell, on the
     pile's axes (the O-grid's radial line is shortest there, a - D/2) and on the
-    diagonals (a sqrt(2) - D/2, the ring block corners). ``pile_perimeter_m``: the
-    cell width along the pile surface, pi D / n_perimeter.
+    diagonals (a sqrt(2) - D/2, the ring block corners); for a square pier both are
+    (a - D/2) times the first fraction (its faces are parallel to the O-grid
+    square's sides). ``pile_perimeter_m``: the cell width along the pile surface,
+    pi D / n_perimeter (circle) or D / q (square).
     """
     first_ring = cell_sizes(1.0, pm.n_radial, pm.radial_grading)[0]
+    square = pm.shape == "square"
     return {
         "bed_m": cell_sizes(pm.H_m, pm.nz, pm.z_grading)[0],
         "pile_min_m": (pm.a_m - pm.R_m) * first_ring,
-        "pile_max_m": (math.sqrt(2.0) * pm.a_m - pm.R_m) * first_ring,
-        "pile_perimeter_m": math.pi * pm.D_m / pm.n_perimeter,
+        "pile_max_m": ((pm.a_m - pm.R_m) if square
+                       else (math.sqrt(2.0) * pm.a_m - pm.R_m)) * first_ring,
+        "pile_perimeter_m": (pm.D_m / pm.q if square
+                             else math.pi * pm.D_m / pm.n_perimeter),
     }
 
 
@@ -303,7 +365,7 @@ def describe(pm: PileMesh) -> dict:
         "outer_gradings": g,
         "largest_cell_m": {
             "upstream_x": cell_sizes(pm.x_m - pm.a_m, pm.n_upstream, g["upstream"])[-1],
-            "downstream_x": cell_sizes(pm.L_m - pm.x_m - pm.a_m, pm.n_downstream,
+            "downstream_x": cell_sizes(pm.L_m - pm.xs_m[-1] - pm.a_m, pm.n_downstream,
                                        g["downstream"])[-1],
             "side_y": cell_sizes(pm.y_m - pm.a_m, pm.n_side, g["side"])[-1],
             "top_z": cell_sizes(pm.H_m, pm.nz, pm.z_grading)[-1],
@@ -325,67 +387,83 @@ def z_nodes(pm: PileMesh) -> list:
 # ---- topology -----------------------------------------------------------------------
 _HEX_FACES = {"x0": (0, 4, 7, 3), "x1": (1, 2, 6, 5), "y0": (0, 1, 5, 4),
               "y1": (3, 7, 6, 2), "z0": (0, 3, 2, 1), "z1": (4, 5, 6, 7)}
-_N_LAYER = 20      # 16 grid points + 4 cylinder points per layer
 
 
 def topology(pm: PileMesh) -> dict:
     """The mesh as plain Python: vertices [(x, y, z)], blocks [(8 vertex ids,
     (n1, n2, n3), (g1, g2, g3))], arcs [(v_start, v_end, (x, y, z) on the arc)],
-    patches [(name, type, [4 vertex ids per face])]."""
-    xc, yc, R, a, q = pm.x_m, pm.y_m, pm.R_m, pm.a_m, pm.q
-    X = (0.0, xc - a, xc + a, pm.L_m)
+    patches [(name, type, [4 vertex ids per face])].
+
+    Numbering (one pile: 16 grid points + 4 on the pile per layer, as it always was):
+    per layer the grid points i + nX j (nX x lines, 4 y lines), then 4 points on
+    each pile; the outer blocks row by row, then each pile's 4 ring blocks. Two piles
+    in tandem put two more x lines (the middle of the gap is one too) and a second
+    O-grid in the same y band. A square pier's 4 points are its corners (on the
+    diagonals, like the O-grid square's) and its ring blocks have straight edges."""
+    yc, R, a, q = pm.y_m, pm.R_m, pm.a_m, pm.q
+    cols = _x_columns(pm)
+    X = [c[1] for c in cols] + [pm.L_m]
+    nX = len(X)
     Y = (0.0, yc - a, yc + a, pm.W_m)
     Z = (0.0, pm.H_m)
     angles = [math.radians(-45.0 + 90.0 * m) for m in range(4)]
+    # a circle's ring points sit at radius R on the diagonals; a square's at its corners
+    r_in = R * math.sqrt(2.0) if pm.shape == "square" else R
+    squares = [i for i, c in enumerate(cols) if c[0] == "square"]     # column of each pile
+    n_layer = 4 * nX + 4 * pm.count
 
-    def P(i, j, k):                       # grid point i, j (0..3) on layer k
-        return i + 4 * j + _N_LAYER * k
+    def P(i, j, k):                       # grid point i (0..nX-1), j (0..3) on layer k
+        return i + nX * j + n_layer * k
 
-    def C(m, k):                          # cylinder point at angles[m] on layer k
-        return 16 + (m % 4) + _N_LAYER * k
+    def C(p, m, k):                       # pile p's point at angles[m] on layer k
+        return 4 * nX + 4 * p + (m % 4) + n_layer * k
 
-    # square corner at angles[m]: -45 -> (2,1), 45 -> (2,2), 135 -> (1,2), 225 -> (1,1)
-    corner = [(2, 1), (2, 2), (1, 2), (1, 1)]
-
-    def S(m, k):
-        i, j = corner[m % 4]
-        return P(i, j, k)
+    def S(p, m, k):
+        # O-grid corner at angles[m]: -45 -> (i+1, 1), 45 -> (i+1, 2), 135 -> (i, 2),
+        # 225 -> (i, 1), with i the pile's square column
+        i = squares[p]
+        di, j = ((1, 1), (1, 2), (0, 2), (0, 1))[m % 4]
+        return P(i + di, j, k)
 
     verts = []
     for k in range(2):
         for j in range(4):
-            for i in range(4):
+            for i in range(nX):
                 verts.append((X[i], Y[j], Z[k]))
-        for t in angles:
-            verts.append((xc + R * math.cos(t), yc + R * math.sin(t), Z[k]))
+        for xc in pm.xs_m:
+            for t in angles:
+                verts.append((xc + r_in * math.cos(t), yc + r_in * math.sin(t), Z[k]))
 
     g = outer_gradings(pm)
-    NX = (pm.n_upstream, q, pm.n_downstream)
     NY = (pm.n_side, q, pm.n_side)
-    GX = (1.0 / g["upstream"], 1.0, g["downstream"])     # local x runs away from inlet
     GY = (1.0 / g["side"], 1.0, g["side"])
 
     blocks, kinds = [], []
     for j in range(3):
-        for i in range(3):
-            if (i, j) == (1, 1):
+        for i, col in enumerate(cols):
+            if j == 1 and col[0] == "square":
                 continue
             v = [P(i, j, 0), P(i + 1, j, 0), P(i + 1, j + 1, 0), P(i, j + 1, 0)]
-            v += [p + _N_LAYER for p in v]
-            blocks.append((tuple(v), (NX[i], NY[j], pm.nz), (GX[i], GY[j], pm.z_grading)))
+            v += [p + n_layer for p in v]
+            blocks.append((tuple(v), (col[3], NY[j], pm.nz), (col[4], GY[j], pm.z_grading)))
             kinds.append(("outer", i, j))
-    for m in range(4):
-        # local x1 radial (pile -> square), x2 counter-clockwise, x3 up: right-handed
-        v = [C(m, 0), S(m, 0), S(m + 1, 0), C(m + 1, 0)]
-        v += [p + _N_LAYER for p in v]
-        blocks.append((tuple(v), (pm.n_radial, q, pm.nz), (pm.radial_grading, 1.0, pm.z_grading)))
-        kinds.append(("ring", m))
+    for p in range(pm.count):
+        for m in range(4):
+            # local x1 radial (pile -> square), x2 counter-clockwise, x3 up: right-handed
+            v = [C(p, m, 0), S(p, m, 0), S(p, m + 1, 0), C(p, m + 1, 0)]
+            v += [c + n_layer for c in v]
+            blocks.append((tuple(v), (pm.n_radial, q, pm.nz),
+                           (pm.radial_grading, 1.0, pm.z_grading)))
+            kinds.append(("ring", m))
 
     arcs = []
-    for k in range(2):
-        for m in range(4):
-            t = angles[m] + math.radians(45.0)
-            arcs.append((C(m, k), C(m + 1, k), (xc + R * math.cos(t), yc + R * math.sin(t), Z[k])))
+    if pm.shape == "circle":
+        for k in range(2):
+            for p, xc in enumerate(pm.xs_m):
+                for m in range(4):
+                    t = angles[m] + math.radians(45.0)
+                    arcs.append((C(p, m, k), C(p, m + 1, k),
+                                 (xc + R * math.cos(t), yc + R * math.sin(t), Z[k])))
 
     def face(b, key):
         return tuple(blocks[b][0][n] for n in _HEX_FACES[key])
@@ -395,12 +473,12 @@ def topology(pm: PileMesh) -> dict:
         faces["bed"].append(face(b, "z0"))
         faces["top"].append(face(b, "z1"))
         if kind[0] == "ring":
-            faces["pile"].append(face(b, "x0"))
+            faces["pile"].append(face(b, "x0"))     # both piles of a tandem: one patch
             continue
         _, i, j = kind
         if i == 0:
             faces["inlet"].append(face(b, "x0"))
-        if i == 2:
+        if i == len(cols) - 1:
             faces["outlet"].append(face(b, "x1"))
         if j == 0:
             faces["sides"].append(face(b, "y0"))

@@ -166,6 +166,18 @@ class Pile(Section):
     n_upstream: int = si("1", 14, lo=1, hi=100000, doc="x cells between inlet and O-grid")
     n_downstream: int = si("1", 24, lo=1, hi=100000, doc="x cells between O-grid and outlet")
     n_side: int = si("1", 12, lo=1, hi=100000, doc="y cells in each side strip")
+    shape: str = si("", "circle", choices=("circle", "square"),
+                    doc="the pile's cross-section: a circle of diameter D, or a square pier "
+                        "of side D with its faces normal to the flow (x) and to y")
+    count: int = si("1", 1, lo=1, hi=2,
+                    doc="piles on the centreline: 1, or 2 in tandem (the second "
+                        "pile.spacing_m behind the first, same shape and mesh)")
+    spacing_m: float = si("m", 0.0, lo=0.0, hi=1.0e4,
+                          doc="pile.count = 2: centre-to-centre distance along x of the "
+                              "second pile behind the first (at pile.x_m); 0 for one pile")
+    n_between: int = si("1", 8, lo=2, hi=100000,
+                        doc="pile.count = 2: x cells between the two O-grid squares (half "
+                            "graded from each square towards the middle)")
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,8 @@ from PyFoam.Basics.DataStructures import DictProxy
 from PyFoam.Basics.FoamFileGenerator import FoamFileGenerator
 
 from scour.case.pile_mesh import PileMesh, cell_count, check, topology
+
+LATER_FIELDS = ("shape", "count", "spacing_m", "n_between")
 from scour.core.atomic import write_text
 
 
@@ -67,7 +69,10 @@ def render_block_mesh_dict(pm: PileMesh) -> str:
     """The text of system/blockMeshDict."""
     header = {"version": "2.0", "format": "ascii", "class": "dictionary",
               "location": '"system"', "object": "blockMeshDict"}
-    summary = ", ".join(f"{f.name}={getattr(pm, f.name)!r}" for f in fields(pm))
+    # The fields added for other shapes and tandem piles are named only when they
+    # differ from their defaults: a one-circle mesh's file stays as it was written.
+    summary = ", ".join(f"{f.name}={getattr(pm, f.name)!r}" for f in fields(pm)
+                        if f.name not in LATER_FIELDS or getattr(pm, f.name) != f.default)
     # longListThreshold=None: no element counts in front of the lists.
     text = str(FoamFileGenerator(_proxy(block_mesh_dict(pm)), header=header,
                                  longListThreshold=None))
