@@ -128,8 +128,21 @@ def _width(case):
     return float(case["domain"]["max_m"][1]) - float(case["domain"]["min_m"][1])
 
 
+def one_circular_pile(case):
+    """Refuse a square pier or tandem piles in one line: this bed, its pile facets and
+    its freezing and sleep circles are laid out around one circular pile (the case
+    checks refuse them first; this guards a hand-edited case.json)."""
+    p = case["pile"]
+    shape, count = p.get("shape", "circle"), p.get("count", 1)
+    if shape != "circle" or count != 1:
+        raise CaseError(f"pile.shape = {shape!r}, pile.count = {count}: the sand bed "
+                        f"(yade_scripts/sand_bed.py) is laid out around one circular pile; "
+                        f"allowed: pile.shape = 'circle', pile.count = 1")
+
+
 def pile_axis(case):
     """(x, y) of the pile axis, m: pile.x_m, mid-channel."""
+    one_circular_pile(case)
     return float(case["pile"]["x_m"]), 0.5 * _width(case)
 
 
@@ -213,6 +226,7 @@ def critical_step(case):
 # ---------------------------------------------------------------- geometry
 def _pile_polygon(case):
     """(n, R_poly): a polygon circumscribing the pile circle within PILE_MAX_DEVIATION."""
+    one_circular_pile(case)
     R = 0.5 * float(case["pile"]["diameter_m"])
     dev = PILE_MAX_DEVIATION_D50 * float(case["grains"]["diameter_m"])
     n = math.ceil(math.pi / math.acos(1.0 / (1.0 + dev / R)))

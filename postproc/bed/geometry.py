@@ -73,6 +73,12 @@ class Pile:
     def from_case(cls, case) -> "Pile":
         c = case_dict(case)
         require_channel(c)
+        shape, count = c["pile"].get("shape", "circle"), c["pile"].get("count", 1)
+        if shape != "circle" or count != 1:    # the measures are radii from one axis
+            from scour.core.errors import CaseError     # a ValueError
+            raise CaseError(f"case {c.get('name', '?')!r}: pile.shape = {shape!r}, "
+                            f"pile.count = {count}: the bed analysis measures around one "
+                            f"circular pile; allowed: pile.shape = 'circle', pile.count = 1")
         d = c["domain"]
         W = float(d["max_m"][1]) - float(d["min_m"][1])
         return cls(x_m=float(c["pile"]["x_m"]), y_m=float(d["min_m"][1]) + 0.5 * W,
