@@ -76,6 +76,12 @@ class Geometry:
         if case.domain.kind != "pile_channel":
             raise ValueError(f"case {case.name!r}: domain.kind = {case.domain.kind!r}, "
                              f"the pile analysis needs 'pile_channel'")
+        if case.pile.shape != "circle" or case.pile.count != 1:
+            # its bed windows, profile lines and Strouhal number are about one cylinder
+            raise ValueError(f"case {case.name!r}: pile.shape = {case.pile.shape!r}, "
+                             f"pile.count = {case.pile.count}: the pile-flow analysis knows "
+                             f"one circular pile; allowed: pile.shape = 'circle', "
+                             f"pile.count = 1")
         L, W, H = case.domain.max_m
         return cls(D=case.pile.diameter_m, x_axis=case.pile.x_m, y_axis=0.5 * W, L=L, W=W,
                    H=H, V=case.flow.mean_velocity_m_s, nu=case.fluid.nu_m2_s,

@@ -104,6 +104,8 @@ def _pile_functions(case: Case) -> dict:
                      "timeStart": repr(case.flow.average_start_s),
                      "fields": ["U", mean, "wallShearStress", mean],
                      "writeControl": "writeTime"},
+        # the `pile` patch holds both piles of a tandem (pile.count = 2): their sum,
+        # over one pile's D and D H
         "pileForces": {"type": "forceCoeffs", "libs": ["libforces.so"], "patches": ["pile"],
                        "rho": "rhoInf", "rhoInf": repr(case.fluid.rho_kg_m3),
                        "CofR": Vector(pile.x_m, y_axis, 0.0), "liftDir": Vector(0, 1, 0),

@@ -131,6 +131,10 @@ def bad_values(f):
     if kind == "bool":
         return st.one_of(strings, st.integers(-2, 2), st.floats(0, 1), st.lists(st.booleans(),
                                                                                 max_size=2))
+    if kind == "str" and not m["choices"]:
+        # a free string (domain.periodic: letters of 'xyz'): wrong types, other letters
+        return st.one_of(JUNK.filter(lambda s: not set(s) <= set("xyz")), st.integers(),
+                         st.booleans(), st.floats(allow_nan=False), st.just(["x"]))
     if kind == "str":
         return st.one_of(JUNK.filter(lambda s: s not in m["choices"]), st.integers(),
                          st.booleans(), st.floats(allow_nan=False), st.just(list(m["choices"])))
@@ -234,7 +238,7 @@ def shipped(path: Path) -> dict:
                              "section-scalar", "date"]), junk=IDENT)
 def test_mutated_shipped_cases(calls, tmp_path, case, kv, what, junk):
     sec, f, v = kv
-    assume(not (f.type == "str" and v in f.metadata["choices"]))
+    assume(not (f.type == "str" and v in (f.metadata["choices"] or ())))
     data = shipped(case)
     words = []
     if what in ("value", "date"):
@@ -316,7 +320,7 @@ def test_binary_files(calls, tmp_path, data, where):
        cmd=st.sampled_from([[], ["--list"], ["--collect"]]))
 def test_mutated_studies(calls, tmp_path, study, kv, what, bad_study, rng, cmd):
     sec, f, v = kv
-    assume(not (f.type == "str" and v in f.metadata["choices"]))
+    assume(not (f.type == "str" and v in (f.metadata["choices"] or ())))
     data = tomllib.loads(study.read_text())
     key = f"{sec}.{f.name}"
     if what == "vary":
