@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Copyright (C) 2026 The scour project
-r"""The O-grid mesh of a circular pile standing on the bed of a rectangular channel.
+r"""The O-grid mesh of a circular pile standing on the bed of a rectangular channel
+(or of a square pier, or of two of them in tandem).
 
 One job: from plain SI arguments (:class:`PileMesh`) check the mesh, lay out its
 blocks (``topology``), and say how many cells it has and how fine it is next to
@@ -46,6 +47,19 @@ always given here as "coarse end / fine end" (>= 1):
   the cell next to the square has the size of the ring's outermost radial cell on
   the pile's axes (no size jump across the square's sides); if the block has
   too few cells to do that (uniform cells already smaller), it is uniform.
+
+Other structures (defaults: one circle, the mesh above exactly):
+
+* ``shape = "square"``: a square pier of side D, faces normal to x and y. The ring
+  blocks' inner edges are straight (no arcs) and their inner corners are the pier's
+  corners, on the same diagonals as the O-grid square's: each ring block is a
+  trapezoid between two parallel lines, so the first cell has the same wall-normal
+  size along a whole face;
+* ``count = 2``: a second pile ``spacing_m`` behind the first (centre to centre, on
+  the centreline, same shape and O-grid). The columns along x are upstream | O-grid
+  1 | gap | O-grid 2 | downstream; the gap between the two squares is two columns
+  meeting in its middle (``n_between`` cells in all), each graded from its square
+  like the outer strips. Both piles are the one wall patch ``pile``.
 
 Patches: ``inlet`` (x = 0), ``outlet`` (x = L), ``sides`` (y = 0 and y = W, type
 ``symmetry`` by default: one patch with two opposite planes, so not
