@@ -220,13 +220,15 @@ def check(pm: PileMesh) -> None:
            f"{gap:.6g} m inside the channel)")
     if pm.count == 1 and pm.spacing_m != 0.0:
         _bad("spacing_m", pm.spacing_m, "m", "[0.0, 0.0]",
-             "places a second pile but count = 1: allowed", "(set count = 2 for two piles)")
+             "places a second pile but PileMesh.count = 1: allowed",
+             "(set PileMesh.count = 2 for two piles)")
     s_lo = 2 * (a + gap)         # the two O-grid squares and a gap each side of the middle
     if pm.count == 2 and not pm.spacing_m >= s_lo:
         _fit("spacing_m", pm.spacing_m, s_lo, _POS["L_m"],
              "leaves no room between the two piles' O-grid squares:",
              f"(2 (square_half_width_over_D D + {MIN_GAP_OVER_D} D) with "
-             f"square_half_width_over_D = {pm.square_half_width_over_D!r}, D_m = {pm.D_m!r} m)")
+             f"PileMesh.square_half_width_over_D = {pm.square_half_width_over_D!r}, "
+             f"PileMesh.D_m = {pm.D_m!r} m)")
     span = pm.spacing_m * (pm.count - 1)      # first axis to last
     lo, hi = a + gap, pm.L_m - a - gap - span
     if lo > hi:
