@@ -157,6 +157,10 @@ def check_sand_bed(case) -> None:
 
 def _check_channel(case) -> None:
     d = case.domain
+    if any(case.flow.body_force_m_s2) and d.kind != "box":
+        raise CaseError(f"flow.body_force_m_s2 = {case.flow.body_force_m_s2} drives a box "
+                        f"channel, but domain.kind = {d.kind!r} (its inlet sets the flow): "
+                        f"use domain.kind = 'box' with domain.periodic, or [0, 0, 0]")
     if d.kind != "pile_channel":
         if case.flow.mean_velocity_m_s > 0:
             raise CaseError(f"flow.mean_velocity_m_s = {case.flow.mean_velocity_m_s:g} m/s "

@@ -188,6 +188,12 @@ class Flow(Section):
                                       "over a smooth bed, scour/foam/inflow_profile.py)")
     average_start_s: float = si("s", 0.0, lo=0.0, hi=1.0e5,
                                 doc="time-averaging (UMean, bed shear) starts here")
+    body_force_m_s2: list = si("m/s2", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
+                               doc="a uniform body force on the fluid per unit mass: "
+                                   "the slope's share of gravity driving a box channel "
+                                   "periodic along it (domain.periodic); the fluid's p "
+                                   "has no hydrostatic part, so this is all the gravity "
+                                   "it feels")
     initial_crossflow_m_s: float = si("m/s", 0.0, lo=-10.0, hi=10.0,
                                       doc="a uniform transverse velocity in the initial "
                                           "field: breaks the exact symmetry of mesh and "

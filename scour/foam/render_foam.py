@@ -213,6 +213,13 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
         "transportModel": "Newtonian",
         "nu": _dimensioned("[0 2 -1 0 0 0 0]", f.nu_m2_s),
     })
+    if any(case.flow.body_force_m_s2):
+        # read by both solvers (common/createFluidFields.H); no file means zero, so the
+        # cases without a body force keep their fluid case byte for byte
+        _write(fluid_dir / "constant/bodyForce", {
+            "dimensions": "[0 1 -2 0 0 0 0]",
+            "value": _vec(case.flow.body_force_m_s2),
+        }, cls="uniformDimensionedVectorField", location="constant")
     if coupled:
         # scourFoam's settings, a sub-dictionary per model (the names are its
         # run-time selections); nu is transportProperties' alone

@@ -30,6 +30,18 @@ volVectorField U
     mesh
 );
 
+// A uniform body force per unit fluid mass (m/s2, constant/bodyForce, written from
+// flow.body_force_m_s2): the slope's share of gravity that drives a channel periodic
+// in the flow direction. p excludes the hydrostatic part, so this is the only gravity
+// the fluid feels. No file: zero, as in every case that does not set it.
+uniformDimensionedVectorField bodyForce
+(
+    IOobject("bodyForce", runTime.constant(), mesh, IOobject::READ_IF_PRESENT,
+             IOobject::NO_WRITE),
+    dimensionedVector("bodyForce", dimAcceleration, Zero)
+);
+Info<< "Body force on the fluid: " << bodyForce.value() << " m/s2" << nl << endl;
+
 #include "createPhi.H"
 
 // Viscosity (constant/transportProperties) and the turbulence model selected by

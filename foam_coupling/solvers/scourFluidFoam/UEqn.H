@@ -15,12 +15,14 @@ License
     (at your option) any later version, WITHOUT ANY WARRANTY; see LICENSE.
 \*---------------------------------------------------------------------------*/
 // Momentum of the plain incompressible fluid (no grains: no fluid-fraction terms)
-//   dU/dt + div(phi U) + div(R_eff) = -grad p
+//   dU/dt + div(phi U) + div(R_eff) = -grad p + bodyForce
 fvVectorMatrix UEqn
 (
     fvm::ddt(U)
   + fvm::div(phi, U)
   + turbulence->divDevReff(U)
+ ==
+    bodyForce            // in the matrix's source, so HbyA carries it to the pressure
 );
 
 UEqn.relax();

@@ -53,6 +53,7 @@ Description
 #include "pisoControl.H"
 #include "singlePhaseTransportModel.H"
 #include "turbulentTransportModel.H"
+#include "uniformDimensionedFields.H"
 #include "clockTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

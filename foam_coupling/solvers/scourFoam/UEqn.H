@@ -16,7 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 // Momentum of the volume-averaged fluid, per unit fluid mass:
 // d(eps U)/dt + div(eps phi U) - div(eps nuEff grad U) - div(eps nuEff dev2(T(grad U)))
-//   = -eps grad p + fPart - Kimp U + KUp
+//   = -eps grad p + eps bodyForce + fPart - Kimp U + KUp
 // nuEff = nu + nut of the selected turbulence model (nut = 0 when laminar).
 tmp<volScalarField> alphaNu(alpha*turbulence->nuEff());
 
@@ -30,6 +30,7 @@ fvVectorMatrix UEqn
     fPart
   - fvm::Sp(Kimp, U)
   + KUp
+  + alpha*bodyForce      // in the matrix's source, so HbyA carries it to the pressure
 );
 
 UEqn.relax();

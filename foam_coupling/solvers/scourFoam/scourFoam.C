@@ -71,6 +71,7 @@ Description
 #include "pisoControl.H"
 #include "singlePhaseTransportModel.H"
 #include "turbulentTransportModel.H"
+#include "uniformDimensionedFields.H"
 #include "particleCoupling.H"
 #include "clockTime.H"
 #include <fstream>
