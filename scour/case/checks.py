@@ -21,6 +21,14 @@ def check(case) -> None:
         _check_fluid_only(case)
         return
     _check_one_circular_pile(case)
+    if any(case.flow.body_force_m_s2):
+        # measured: one neutral 0.5 mm sphere in cases/channel-body-force (8 x 8 x 20
+        # cells) blew the fluid up at the third step with the force on, at dt_fluid
+        # 2e-4 and 5e-5 s alike, and ran without it; not understood yet (issue 19)
+        raise CaseError(f"flow.body_force_m_s2 = {case.flow.body_force_m_s2} with grains "
+                        f"(scene.kind = {case.scene.kind!r}) is not supported yet: the "
+                        f"coupled solver blows up with it (docs/coupled-solver.md); allowed "
+                        f"with scene.kind = 'none' only")
     c, g = case.coupling, case.grains
     # First: a unit slip in the fluid shows here before it upsets the time steps.
     exp_re = case.scene.expected_Re

@@ -36,9 +36,10 @@ def test_without_a_body_force_the_channel_stays_at_rest(run_case, tmp_path):
     assert np.abs(readers.read_field(d, "U")).max() < 1e-12
 
 
-@pytest.mark.parametrize("force", ["[0.01, 0.0, 0.0]"])
-def test_a_body_force_on_a_pile_channel_is_refused(force):
+@pytest.mark.parametrize("case,over", [("rigid-pile", []),
+                                       ("channel-body-force", ['scene.kind="single_sphere"'])])
+def test_a_body_force_is_refused_on_a_pile_channel_and_with_grains(case, over):
     from scour import case as case_mod
     from scour.core.paths import resolve_case
     with pytest.raises(case_mod.CaseError, match="flow.body_force_m_s2"):
-        case_mod.load(resolve_case("rigid-pile"), [f"flow.body_force_m_s2={force}"])
+        case_mod.load(resolve_case(case), ["flow.body_force_m_s2=[0.01, 0.0, 0.0]"] + over)
