@@ -21,14 +21,6 @@ def check(case) -> None:
         _check_fluid_only(case)
         return
     _check_one_circular_pile(case)
-    if any(case.flow.body_force_m_s2):
-        # measured: one neutral 0.5 mm sphere in cases/channel-body-force (8 x 8 x 20
-        # cells) blew the fluid up at the third step with the force on, at dt_fluid
-        # 2e-4 and 5e-5 s alike, and ran without it; not understood yet (issue 19)
-        raise CaseError(f"flow.body_force_m_s2 = {case.flow.body_force_m_s2} with grains "
-                        f"(scene.kind = {case.scene.kind!r}) is not supported yet: the "
-                        f"coupled solver blows up with it (docs/coupled-solver.md); allowed "
-                        f"with scene.kind = 'none' only")
     c, g = case.coupling, case.grains
     # First: a unit slip in the fluid shows here before it upsets the time steps.
     exp_re = case.scene.expected_Re
@@ -68,7 +60,7 @@ def check(case) -> None:
         raise CaseError(f"scene.sleep_wake_force = {case.scene.sleep_wake_force:g} wakes "
                         f"sleeping grains, but scene.sleep_move_d50 = 0 puts none to sleep: "
                         f"set scene.sleep_move_d50 in (0, 0.1] or sleep_wake_force = 0")
-    enforce(case, ("dem_step", "relaxation_time"))
+    enforce(case, ("dem_step", "relaxation_time", "rotational_drag"))
     _check_channel(case)
     enforce(case, ("cfl", "cell_grain"))
     if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":

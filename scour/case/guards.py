@@ -2,12 +2,14 @@
 # Copyright (C) 2026 The scour project
 """Stability guards before launch: each one names the parameter, its value and the limit.
 
-Four checks keep a case inside the region where the explicit, lagged DEM-CFD scheme
+Five checks keep a case inside the region where the explicit, lagged DEM-CFD scheme
 is stable (Case.check() calls enforce(); `scour check` / `scour run` print warnings()):
 
 - ``dem_step``: the DEM step against the contact's critical step (Case.dem_critical_step_s);
 - ``relaxation_time``: the exchange interval (CFD step) against the relaxation time of the
   grains and their share of fluid in the scene's densest state (lag_stability.py);
+- ``rotational_drag``: the exchange interval against the spin's relaxation time
+  rho_p d^2 / (60 mu), the fluid's torque being held for the interval;
 - ``cfl``: the CFD step against the Courant limit run.cfl_max (Case.courant());
 - ``cell_grain``: the cell/grain volume ratio against the fluid-fraction method: with
   ``centroid`` a lone grain must not push its cell's eps to the floor, and with
@@ -79,6 +81,36 @@ def _relaxation_time(case) -> list:
     return []
 
 
+def _rotational_lag(case) -> list:
+    """The fluid's torque pi mu d^3 (Omega_f - omega) is held for the whole exchange,
+    as the drag is on YADE's side, with no implicit option: the spin relaxes with
+    tau_rot = I / (pi mu d^3) = rho_p d^2 / (60 mu) (I = m d^2 / 10), 0.3 of the
+    Stokes tau_p, and changes by G = 1 - dt / tau_rot per exchange. Found by a neutral
+    0.5 mm sphere in a 0.1 Pa s fluid (dt 1e-4 s, tau_rot 4.2e-5 s): its spin grew
+    1.4x per exchange until the force overflowed, 0.11 s in (docs/coupled-solver.md)."""
+    c, g = case.coupling, case.grains
+    if not c.rotational_drag:
+        return []
+    d = g.diameter_m * (1.0 - g.diameter_spread)      # the smallest grain spins fastest
+    tau = g.rho_kg_m3 * d * d / (60.0 * case.fluid.mu_Pa_s)
+    gain = 1.0 - c.dt_fluid_s / tau
+    basis = (f"the smallest grain's spin relaxes in tau_rot = rho_p d^2 / (60 mu) = "
+             f"{tau:.4g} s, and the fluid's torque on it is held for the exchange")
+    if gain <= -1.0:
+        return [Finding("rotational_drag", "refuse",
+                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is too large for the lagged "
+                        f"torque with coupling.rotational_drag = true: {basis}, so the spin "
+                        f"grows by {-gain:.3g}x and flips sign every exchange; "
+                        f"{allowed_range(0.0, 2.0 * tau, 's', lo_open=True, hi_open=True)}, "
+                        f"or coupling.rotational_drag = false")]
+    if gain < RINGING_WARN:
+        return [Finding("rotational_drag", "warn",
+                        f"coupling.dt_fluid_s = {c.dt_fluid_s:g} s is {c.dt_fluid_s / tau:.2f} "
+                        f"tau_rot: {basis}; the spin overshoots and rings (gain {gain:.2f} per "
+                        f"exchange)")]
+    return []
+
+
 def _cfl(case) -> list:
     c = case.coupling
     co, u, dx = case.courant()
@@ -129,8 +161,8 @@ def _cell_grain(case) -> list:
     return []
 
 
-CHECKS = {"dem_step": _dem_step, "relaxation_time": _relaxation_time, "cfl": _cfl,
-          "cell_grain": _cell_grain}
+CHECKS = {"dem_step": _dem_step, "relaxation_time": _relaxation_time,
+          "rotational_drag": _rotational_lag, "cfl": _cfl, "cell_grain": _cell_grain}
 
 
 def findings(case, names=tuple(CHECKS)) -> list:

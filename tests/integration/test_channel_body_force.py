@@ -36,10 +36,35 @@ def test_without_a_body_force_the_channel_stays_at_rest(run_case, tmp_path):
     assert np.abs(readers.read_field(d, "U")).max() < 1e-12
 
 
-@pytest.mark.parametrize("case,over", [("rigid-pile", []),
-                                       ("channel-body-force", ['scene.kind="single_sphere"'])])
-def test_a_body_force_is_refused_on_a_pile_channel_and_with_grains(case, over):
+def test_a_body_force_on_a_pile_channel_is_refused():
     from scour import case as case_mod
     from scour.core.paths import resolve_case
     with pytest.raises(case_mod.CaseError, match="flow.body_force_m_s2"):
-        case_mod.load(resolve_case(case), ["flow.body_force_m_s2=[0.01, 0.0, 0.0]"] + over)
+        case_mod.load(resolve_case("rigid-pile"), ["flow.body_force_m_s2=[0.01, 0.0, 0.0]"])
+
+
+# a neutral 0.5 mm sphere in the channel widened to 8 x 8 mm, off the cells' corners
+# (with the centroid fluid fraction a grain on a corner changes cell on a 1e-12 m move,
+# and the displacement flow's d(eps)/dt of that jump blew the fluid up); its spin's
+# relaxation time (4.2e-5 s) is below half the 1e-4 s exchange, so its torque is off
+SPHERE = ['domain.max_m=[0.008, 0.008, 0.01]', 'domain.cells=[8, 8, 20]',
+          'scene.kind="single_sphere"', 'scene.centre_m=[0.00413, 0.00427, 0.00511]',
+          'grains.diameter_m=5e-4', 'grains.rho_kg_m3=1000.0', 'grains.contact_time_s=1e-3',
+          'coupling.drag_treatment="semiImplicit"', 'coupling.dt_fluid_s=1e-4',
+          'coupling.rotational_drag=false', 'run.end_time_s=0.3', 'run.write_interval_s=0.3']
+
+
+def test_a_neutral_sphere_is_carried_at_the_fluids_speed(run_case, tmp_path):
+    """The coupled solver (scourFoam) with the body force: the sphere, pushed by nothing
+    but the fluid's drag, moves at the fluid's velocity at its height."""
+    d = run_case("channel-body-force", *SPHERE, out=tmp_path / "sphere")
+    tr = readers.read_trajectory(d)
+    U = readers.read_field(d, "U").reshape(20, 8, 8, 3)       # z slowest, x fastest
+    z = (np.arange(20) + 0.5) * H_M / 20
+    u_at = np.interp(tr["z_m"][-1], z, U[:, :, :, 0].mean(axis=(1, 2)))
+    zg = tr["z_m"][-1]
+    # the flow is up: at 0.3 s = 0.3 h^2/nu the start-up's slowest mode is down to about
+    # exp(-0.3 pi^2) = 5 % of the steady Poiseuille speed
+    assert u_at > 0.9 * G_M_S2 * zg * (H_M - zg) / (2 * NU_M2_S)
+    assert abs(tr["vx_m_s"][-1] / u_at - 1) < 0.02
+    assert abs(tr["z_m"][-1] - 0.00511) < 1e-6 and abs(tr["vy_m_s"][-1]) < 1e-3 * u_at

@@ -1,4 +1,5 @@
 """Stability guards before launch (scour/guards.py) and the launcher's blow-up message."""
+import functools
 import math
 
 import pytest
@@ -105,10 +106,16 @@ def test_launcher_names_solver_blowup(tmp_path):
     assert "no checkpoint was written" in msg
 
 
+def _load_without_spin(*over, name):
+    return case_mod.load(name, over + ("coupling.rotational_drag=false",))
+
+
 def test_relaxation_time_limit_is_twice_tau_p_for_a_lone_grain():
     # stokes_settling: a lone 1 mm grain, tau_p = 1.389e-4 s; the lagged explicit
     # exchange multiplies the slip by 1 - dt/tau_p: unstable beyond 2 tau_p
+    # (the spin's own, shorter limit is the rotational_drag check's: off here)
     stokes = ROOT / "cases" / "stokes_settling"
+    load = functools.partial(_load_without_spin, name=stokes)
     c = load("coupling.dt_fluid_s=2.7e-4", "coupling.dem_steps_per_exchange=100", name=stokes)
     (f,) = [f for f in guards.findings(c) if f.check == "relaxation_time"]
     assert f.level == "warn" and "rings" in f.message
@@ -165,3 +172,26 @@ def test_drag_law_mirror_crowding_and_stiffness():
         drag_laws.coefficient_N_s_m("SchillerNaumann", d, w, 1.0, nu, rho)
     with pytest.raises(ValueError, match="unknown drag law"):
         drag_laws.coefficient_N_s_m("Bogus", d, w, 1.0, nu, rho)
+
+
+NEUTRAL_SPHERE = ['scene.kind="single_sphere"', "scene.centre_m=[0.00413, 0.00427, 0.00511]",
+                  "domain.max_m=[0.008, 0.008, 0.01]", "domain.cells=[8, 8, 20]",
+                  "flow.body_force_m_s2=[0.0, 0.0, 0.0]", "grains.diameter_m=5e-4",
+                  "grains.rho_kg_m3=1000.0", "grains.contact_time_s=1e-3",
+                  'coupling.drag_treatment="semiImplicit"', "coupling.dt_fluid_s=1e-4"]
+
+
+def test_a_spin_that_outruns_the_exchange_is_refused():
+    # the neutral 0.5 mm sphere in 0.1 Pa s whose spin grew 1.4x per exchange until its
+    # force overflowed: tau_rot = 1000 (5e-4)^2 / (60 x 0.1) = 4.2e-5 s (no size spread)
+    name = ROOT / "cases" / "channel-body-force"
+    with pytest.raises(case_mod.CaseError) as e:
+        load(*NEUTRAL_SPHERE, name=name)
+    msg = str(e.value)
+    for w in ("coupling.dt_fluid_s = 0.0001 s", "tau_rot", "4.167e-05 s", "grows by 1.4x",
+              "allowed range (0, 8.333e-05) s", "coupling.rotational_drag = false"):
+        assert w in msg, (w, msg)
+    c = load(*NEUTRAL_SPHERE, "coupling.rotational_drag=false", name=name)
+    assert not [f for f in guards.findings(c) if f.check == "rotational_drag"]
+    c = load(*NEUTRAL_SPHERE, "coupling.dt_fluid_s=7e-5", name=name)
+    assert [f.level for f in guards.findings(c) if f.check == "rotational_drag"] == ["warn"]
