@@ -82,6 +82,11 @@ class Domain(Section):
     # same way (yade_scripts/script_guard.py).
     periodic: str = si("", "", doc="box: the axes whose two faces are joined into a cyclic "
                                    "pair (any of 'x', 'y', 'z', e.g. 'xz'; '': none)")
+    # an open channel's free surface, as a rigid lid without shear (the pile channel's
+    # top is the same): e.g. "zmax" over a bed driven by flow.body_force_m_s2
+    slip_faces: str = si("", "", doc="box: faces that are slip walls (symmetry), named "
+                                     "among xmin, xmax, ymin, ymax, zmin, zmax, separated "
+                                     "by spaces (e.g. 'zmax'; '': none)")
     wall_velocity_xmin_m_s: list = si("m/s", [0.0, 0.0, 0.0], lo=-100.0, hi=100.0,
                                       doc="box: velocity of the wall at x = min_m[0] "
                                           "(tangential only: the box stays closed)")
@@ -124,6 +129,25 @@ class Domain(Section):
                                 f"fluid: a wall moves along itself only (0 normal to it)")
         if axes and self.kind != "box":
             raise CaseError(f"{section}.periodic = {axes!r} needs domain.kind = 'box'")
+        for face in self.slip_face_list:
+            key = f"{section}.slip_faces = {self.slip_faces!r}"
+            if face not in self.wall_velocities:
+                raise CaseError(f"{key}: {face!r} is no face of the box; allowed: xmin, "
+                                f"xmax, ymin, ymax, zmin, zmax")
+            if self.kind != "box":
+                raise CaseError(f"{key} needs domain.kind = 'box' (the pile channel's top "
+                                f"is a slip lid already)")
+            if face[0] in axes:
+                raise CaseError(f"{key}: {face} is joined to its opposite by "
+                                f"domain.periodic = {axes!r}; a cyclic face is no wall")
+            if any(self.wall_velocities[face]):
+                raise CaseError(f"{key}: {face} also moves (domain.wall_velocity_{face}_m_s); "
+                                f"a face is a slip wall or a moving wall, not both")
+
+    @property
+    def slip_face_list(self) -> list:
+        """The slip faces' names, in the order given."""
+        return self.slip_faces.replace(",", " ").split()
 
     @property
     def wall_velocities(self) -> dict:

@@ -52,16 +52,19 @@ def box_patches(dom) -> list:
     """[(name, role, faces, wall velocity)] of a box: the still walls together as
     'walls' (the whole box when nothing is joined or moved, as it always was), a moving
     wall as its own patch named by its face, a joined pair as two cyclic patches named
-    by their faces (xmin, xmax)."""
-    still, moving, cyclic = [], [], []
+    by their faces (xmin, xmax), a slip face (domain.slip_faces) as a symmetry patch
+    named by its face."""
+    still, moving, cyclic, slip = [], [], [], []
     for face, v in dom.wall_velocities.items():
         if face[0] in dom.periodic:
             cyclic.append((face, "cyclic", [BOX_FACES[face]], None))
+        elif face in dom.slip_face_list:
+            slip.append((face, "symmetry", [BOX_FACES[face]], None))
         elif any(v):
             moving.append((face, "wall", [BOX_FACES[face]], [float(c) for c in v]))
         else:
             still.append(BOX_FACES[face])
-    return ([("walls", "wall", still, None)] if still else []) + moving + cyclic
+    return ([("walls", "wall", still, None)] if still else []) + moving + cyclic + slip
 
 
 def _write_box_mesh(case: Case, fluid_dir: Path) -> None:

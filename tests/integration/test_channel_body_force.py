@@ -68,3 +68,28 @@ def test_a_neutral_sphere_is_carried_at_the_fluids_speed(run_case, tmp_path):
     assert u_at > 0.9 * G_M_S2 * zg * (H_M - zg) / (2 * NU_M2_S)
     assert abs(tr["vx_m_s"][-1] / u_at - 1) < 0.02
     assert abs(tr["z_m"][-1] - 0.00511) < 1e-6 and abs(tr["vy_m_s"][-1]) < 1e-3 * u_at
+
+
+def test_a_slip_top_makes_it_an_open_channel(run_case, tmp_path):
+    """domain.slip_faces = 'zmax': the free surface as a shear-free lid, so the profile
+    is the half parabola u(z) = g z (2 h - z) / (2 nu) (4 s = 4 h^2/nu: the slowest
+    mode, decaying as exp(-pi^2 nu t / (4 h^2)), is down to 5e-5)."""
+    d = run_case("channel-body-force", 'domain.slip_faces="zmax"', "run.end_time_s=4.0",
+                 "run.write_interval_s=2.0", out=tmp_path / "open")
+    ux = readers.read_field(d, "U")[:, 0]
+    z = (np.arange(20) + 0.5) * H_M / 20
+    exact = G_M_S2 * z * (2 * H_M - z) / (2 * NU_M2_S)
+    assert np.max(np.abs(ux - exact)) < 0.002 * exact.max()
+    assert ux[-1] > ux[-2]                  # no wall at the top: fastest at the surface
+
+
+@pytest.mark.parametrize("over,words", [
+    (['domain.slip_faces="ztop"'], "no face of the box"),
+    (['domain.slip_faces="xmax"'], "cyclic face is no wall"),
+    (['domain.slip_faces="zmax"', "domain.wall_velocity_zmax_m_s=[0.1, 0.0, 0.0]"],
+     "not both")])
+def test_bad_slip_faces_are_refused(over, words):
+    from scour import case as case_mod
+    from scour.core.paths import resolve_case
+    with pytest.raises(case_mod.CaseError, match=words):
+        case_mod.load(resolve_case("channel-body-force"), over)

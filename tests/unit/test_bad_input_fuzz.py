@@ -179,7 +179,7 @@ def test_bad_override_values(calls, kv, base, cmd):
     sec, f, v = kv
     text = as_override(v)
     parsed = parse_value(text.strip())
-    assume(not (f.type == "str" and parsed in f.metadata["choices"]))
+    assume(not (f.type == "str" and parsed in (f.metadata["choices"] or ())))
     argv = {"check": ["check", base], "run": ["run", base, "--out", "r"],
             "bench": ["bench", "profile", base, "--out", "p"]}[cmd]
     refused(calls, argv + ["--set", f"{sec}.{f.name}={text}"], f"{sec}.{f.name}",
@@ -355,7 +355,7 @@ def test_bad_csv_studies(calls, tmp_path, kv):
     # override) is the number 1.0 there, which may be a good value
     assume(not text.strip().startswith('"'))
     parsed = parse_value(text.strip())
-    assume(not (f.type == "str" and parsed in f.metadata["choices"]))
+    assume(not (f.type == "str" and parsed in (f.metadata["choices"] or ())))
     p = tmp_path / "study.csv"
     p.write_text(f"# base = scour-tiny\nflow.mean_velocity_m_s,{sec}.{f.name}\n0.12,{text}\n")
     refused(calls, ["sweep", p, "--list"], name="csv")
