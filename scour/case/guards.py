@@ -82,17 +82,16 @@ def _relaxation_time(case) -> list:
 
 
 def _rotational_lag(case) -> list:
-    """The fluid's torque pi mu d^3 (Omega_f - omega) is held for the whole exchange,
-    as the drag is on YADE's side, with no implicit option: the spin relaxes with
-    tau_rot = I / (pi mu d^3) = rho_p d^2 / (60 mu) (I = m d^2 / 10), 0.3 of the
-    Stokes tau_p, and changes by G = 1 - dt / tau_rot per exchange. Found by a neutral
-    0.5 mm sphere in a 0.1 Pa s fluid (dt 1e-4 s, tau_rot 4.2e-5 s): its spin grew
-    1.4x per exchange until the force overflowed, 0.11 s in (docs/coupled-solver.md)."""
-    c, g = case.coupling, case.grains
+    """The fluid's torque is held for the whole exchange, as the drag is on YADE's
+    side, with no implicit option: the spin relaxes in Case.spin_relaxation_time_s,
+    0.3 of the Stokes tau_p, and changes by G = 1 - dt / tau_rot per exchange.
+    Found by a neutral 0.5 mm sphere in a 0.1 Pa s fluid (dt 1e-4 s, tau_rot
+    4.2e-5 s): its spin grew 1.4x per exchange until the force overflowed, 0.11 s
+    in (docs/coupled-solver.md)."""
+    c = case.coupling
     if not c.rotational_drag:
         return []
-    d = g.diameter_m * (1.0 - g.diameter_spread)      # the smallest grain spins fastest
-    tau = g.rho_kg_m3 * d * d / (60.0 * case.fluid.mu_Pa_s)
+    tau = case.spin_relaxation_time_s
     gain = 1.0 - c.dt_fluid_s / tau
     basis = (f"the smallest grain's spin relaxes in tau_rot = rho_p d^2 / (60 mu) = "
              f"{tau:.4g} s, and the fluid's torque on it is held for the exchange")

@@ -86,7 +86,7 @@ def _gain(dt, tau_p, tau_f, semi_implicit):
 
 def analyse(case) -> LagStability:
     g, f, c = case.grains, case.fluid, case.coupling
-    d = g.diameter_m * (1.0 - g.diameter_spread)
+    d = g.smallest_diameter_m
     Vp = math.pi / 6 * d ** 3
     nu = f.mu_Pa_s / f.rho_kg_m3
     grav = math.sqrt(sum(x * x for x in case.run.gravity_m_s2))

@@ -37,9 +37,17 @@ class Case:
     @property
     def particle_relaxation_time_s(self) -> float:
         """tau_p = (rho_p + C_m rho_f) d^2 / (18 mu), for the smallest grain."""
-        d = self.grains.diameter_m * (1.0 - self.grains.diameter_spread)
+        d = self.grains.smallest_diameter_m
         rho_eff = self.grains.rho_kg_m3 + self.coupling.added_mass_coefficient * self.fluid.rho_kg_m3
         return rho_eff * d * d / (18.0 * self.fluid.mu_Pa_s)
+
+    @property
+    def spin_relaxation_time_s(self) -> float:
+        """tau_rot = I / (pi mu d^3) = rho_p d^2 / (60 mu) (I = m d^2 / 10; a sphere's
+        spin has no added mass), for the smallest grain: how fast the fluid's torque
+        pi mu d^3 (Omega_f - omega) brings its spin to the fluid's."""
+        d = self.grains.smallest_diameter_m
+        return self.grains.rho_kg_m3 * d * d / (60.0 * self.fluid.mu_Pa_s)
 
     @property
     def stokes_velocity_m_s(self) -> float:

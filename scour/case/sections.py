@@ -64,6 +64,11 @@ class Grains(Section):
                            doc="the sand a coarse-grained bed stands for (0: grains are the "
                                "sand); diameter_m must not be smaller")
 
+    @property
+    def smallest_diameter_m(self) -> float:
+        """The smallest grain of the spread: it has the shortest relaxation times."""
+        return self.diameter_m * (1.0 - self.diameter_spread)
+
 
 AXES = ("x", "y", "z")
 
