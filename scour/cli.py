@@ -136,20 +136,15 @@ def cmd_validate(args) -> int:
     return rigid_pile.command(args)
 
 
-def _or_dash(v, fmt=".3g") -> str:
-    """A measure that may be undefined (None: e.g. no far field beside a bed that fills
-    the channel), as the run's own summary prints it."""
-    return "-" if v is None else format(v, fmt)
-
-
 def cmd_export_bed(args) -> int:
     from postproc import bed
+    from scour.launch.finish import measure_text
     res = bed.export_bed(Path(args.run_dir), formats=args.format, times=args.times)
     m = res["metrics"]
     print(f"[export-bed] {res['out_dir']}: {len(res['files'])} files for t = "
           f"{', '.join(str(t) for t in res['times'])}; max scour "
           f"{m['max_scour_depth_m']:.4g} m at {m['max_scour_location_m']}, far-field change "
-          f"{_or_dash(m['far_field_bed_change_m'])} m")
+          f"{measure_text(m['far_field_bed_change_m'])} m")
     if args.paper_figures:
         from postproc import paper_figures
         for f in paper_figures.write_all(Path(args.run_dir)):

@@ -7,7 +7,9 @@ from __future__ import annotations
 from postproc import export, scour_run
 
 
-def _fmt(v) -> str:
+def measure_text(v) -> str:
+    """A measure that may be undefined (None: e.g. no far field beside a bed that fills
+    the channel): '-', else 3 digits. The run's summary and `scour export-bed` print it."""
     return "-" if v is None else f"{v:.3g}"
 
 
@@ -20,9 +22,9 @@ def finish(c, out, rec) -> list:
         refs = ", ".join(f"{k} {v:.2f}" for k, v in eq["references_S_over_D"].items())
         return [f"[scour] done in {rec['wall_s']:.1f} s: {out}  max scour "
                 f"{m['max_scour_depth_m']:.4g} m ({m['max_scour_depth_m'] / m['d50_m']:.2f} d50) "
-                f"at {m['max_scour_location_m']} ({_fmt(below)} m below the far field's "
+                f"at {m['max_scour_location_m']} ({measure_text(below)} m below the far field's "
                 f"current level), far-field change "
-                f"{_fmt(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
+                f"{measure_text(m['far_field_bed_change_m'])} m; grains {m['grains_initial']} = "
                 f"{m['grains_in_bed']} in bed + {m['grains_removed']} removed + "
                 f"{m['grains_lost']} lost; bed files: {out}/bed/, metrics: {out}/metrics.json",
                 f"[scour] S/D simulated {eq['simulated_S_over_D']:.3f} after "
