@@ -62,6 +62,9 @@ def main():
         sy.recorder(run)
         sy.spin_up(run, ids)
         sy.freezing(run)
+    elif CASE["scene"]["kind"] == "periodic_bed":
+        sy.spin_up(run, ids)
+        sy.transport(run, ids)
     run.start_clock()             # coupled t = 0 here (after the settling)
     if run.bed is not None:
         sy.checkpointer(run)
@@ -78,7 +81,7 @@ def main():
              "freezing": run.freezer.counts() if run.freezer is not None else None,
              "grains": [{"id": b, "pos": list(O.bodies[b].state.pos),
                          "vel": list(O.bodies[b].state.vel)} for b in ids
-                        if CASE["scene"]["kind"] != "sand_bed"]}
+                        if CASE["scene"]["kind"] not in ("sand_bed", "periodic_bed")]}
     write_json(os.path.join(OUT, "final.json"), final)
     sy.log(f"done: {n_exchanges} exchanges, interval {fcp.dataExchangeInterval}, "
            f"wall {final['wall_s']:.1f} s")

@@ -77,7 +77,7 @@ except ImportError:  # no YADE: bed_key, check, surface and the cache files stil
     O = None
 
 from scour.case import CaseError, from_dict
-from scour.case.checks import check_sand_bed
+from scour.case.checks import check_bed
 
 # Bump when the deposition procedure changes what it produces: old caches miss.
 # 2: settled = at most 0.1 % fast grains (1 required none: rattlers could hang it).
@@ -151,9 +151,31 @@ def off_pile_axis(axis, x, y, radius):
     return (x - axis[0]) ** 2 + (y - axis[1]) ** 2 >= radius * radius
 
 
+def _periodic(case):
+    """A periodic_bed scene: the bed is one periodic tile as large as the box."""
+    return case["scene"]["kind"] == "periodic_bed"
+
+
+def _periodic_case(case):
+    """The case as the tile deposition reads it: the bed over the box's length."""
+    sub = json.loads(json.dumps(case))
+    sub["scene"]["bed_x_range_m"] = [0.0, float(case["domain"]["max_m"][0])]
+    return sub
+
+
 def bed_parameters(case):
     """Every input the deposited bed depends on (and nothing else)."""
     g, p = case["grains"], case["pile"]
+    if _periodic(case):
+        T = float(case["scene"]["bed_thickness_m"])
+        return {"algorithm": ALGORITHM, "scene": "periodic_bed",
+                "d50_m": float(g["diameter_m"]), "diameter_spread": float(g["diameter_spread"]),
+                "rho_kg_m3": float(g["rho_kg_m3"]), "contact_time_s": float(g["contact_time_s"]),
+                "restitution": float(g["restitution"]), "friction": float(g["friction"]),
+                "bed_thickness_m": T, "cell_m": [float(v) for v in case["domain"]["max_m"][:2]],
+                "seed": int(case["scene"]["seed"]),
+                "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
+                "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"])}
     T, x0, x1 = _bed(case)
     return {
         "algorithm": ALGORITHM,
@@ -186,7 +208,7 @@ def check(case):
     """Refuse a bed that cannot be built, naming the parameter: the case's own bed
     rules (scour/case/checks.py check_sand_bed), so this side and `scour check` refuse
     the same inputs. Only the bed's: a deposition needs no mesh or time step."""
-    check_sand_bed(from_dict(case, cross_checks=False))
+    check_bed(from_dict(case, cross_checks=False))
 
 
 def surface(case, grains, cell_d50=2.0, clear_d50=1.0):
@@ -362,6 +384,15 @@ def _slice_volume(zc, r, a, b):
         return 0.0
     f = lambda z: math.pi * (r * r * (z - zc) - (z - zc) ** 3 / 3.0)  # noqa: E731
     return f(hi) - f(lo)
+
+
+def add_periodic_floor(case, mat):
+    """The floor of a periodic_bed's cell (the box's lx x ly), static like the walls."""
+    lx, ly = (float(v) for v in case["domain"]["max_m"][:2])
+    ids = _floor_facets(lx, ly, mat)
+    for b in ids:
+        O.bodies[b].groupMask = 1 | STATIC_MASK
+    return ids
 
 
 def _floor_facets(lx, ly, mat):
@@ -573,6 +604,9 @@ def deposit(case):
 
 
 def _deposit_any(case):
+    if _periodic(case):
+        check(case)
+        return _deposit(_periodic_case(case), with_pile=False, periodic=True)
     tile = _tile(case)
     return _tiled(case, tile) if tile else _deposit(case)
 

@@ -74,6 +74,8 @@ def build(case, log=print):
     """Build the scene; returns the ids of the grains coupled to the fluid."""
     if case["scene"]["kind"] == "sand_bed":
         return build_sand_bed(case, log)
+    if case["scene"]["kind"] == "periodic_bed":
+        return build_periodic_bed(case, log)
     mat = grain_material(case)
     if case["scene"]["floor"]:
         add_floor(case, mat)
@@ -108,4 +110,27 @@ def build_sand_bed(case, log):
         f"(more than {case['scene']['frozen_depth_m']:g} m under the surface), {fixed} "
         f"fixed (the base, centres below {case['scene'].get('fixed_base_m', 0.0):g} m)")
     # frozen grains stay coupled: the fluid sees the deep bed (yade_scripts/freezing.py)
+    return coupled + frozen
+
+
+def build_periodic_bed(case, log):
+    """A flat deposited bed over the box, in a YADE cell periodic like the fluid's box
+    (x and y): a grain leaving at x = Lx comes back at x = 0, and FoamCoupling sends
+    the fluid its position wrapped into the cell. The cell is twice the water depth
+    high, so the wrap never moves a grain in z (YADE's cells are periodic in all three
+    axes); the floor is a grid of facets (the periodic collider refuses a body wider
+    than half the cell)."""
+    import sand_bed
+    grains, info = sand_bed.load_or_deposit(case, BED_CACHE)
+    log(f"periodic bed: {info}")
+    O.reset()
+    lx, ly, h = (float(v) for v in case["domain"]["max_m"])
+    O.periodic = True
+    O.cell.setBox(lx, ly, 2.0 * h)
+    mat = grain_material(case)
+    sand_bed.add_periodic_floor(case, mat)
+    coupled, frozen = sand_bed.add_bed(case, mat, grains)
+    fixed = sum(1 for i in coupled if sand_bed.is_fixed_base(case, O.bodies[i]))
+    log(f"periodic bed: {len(coupled)} grains in a {lx:g} x {ly:g} m cell, {fixed} fixed "
+        f"(the base, centres below {case['scene'].get('fixed_base_m', 0.0):g} m)")
     return coupled + frozen

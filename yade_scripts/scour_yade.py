@@ -45,6 +45,7 @@ freezing(run)                deep-bed freezing and sleeping (scene.frozen_depth_
 checkpointer(run)            the checkpoint engine (scene + counters) at the fluid's writes
 blowup_guard(run)            stop on a non-finite or exploding grain, naming it
 probe_trajectory(run, ids)   yade/trajectory.csv of the first grain (single-sphere cases)
+transport(run, ids)          a periodic bed's bedload rate and grain snapshots
 run_to_end(run)              O.run to run.end_time_s under engine timing
 finish(run)                  timing.json, the last sweep and snapshot
 end_mpi(run)                 end the fluid (killMPI() or a negative count)
@@ -146,6 +147,7 @@ class CoupledRun:
         self.resumed = resumed     # the checkpoint's counters (resume_checkpoint)
         self.checkpoint_every = 0
         self.traj, self.probes = None, []
+        self.transport = None      # bedload_rate.TransportRecorder (a periodic bed)
         self.t_loop, self.at_release = None, None
         self.scour_now, self.scour_at, self.scour_cost_s = None, -1e9, 0.0
         self.start_clock()
@@ -336,6 +338,8 @@ def guard(run):
         return
     for b in list(fcp.getIdList()):
         pos = O.bodies[b].state.pos
+        if O.periodic:      # FoamCoupling sends the fluid the position in the cell
+            pos = O.cell.wrap(pos)
         margin = 2.0 * O.bodies[b].shape.radius
         if not _inside_fluid(run.case["domain"], pos, margin) and b not in run.lost:
             run.lost.add(b)
@@ -352,7 +356,7 @@ def guard(run):
 def probe_trajectory(run, ids):
     """yade/trajectory.csv: the first grain's state after every exchange (single-sphere
     scenes; a floor layer has none)."""
-    run.probes = ids[:1] if run.case["scene"]["kind"] != "floor_layer" else []
+    run.probes = ids[:1] if run.case["scene"]["kind"] not in ("floor_layer", "periodic_bed") else []
     if run.probes:
         run.traj = open(os.path.join(run.out, "trajectory.csv"), "w", buffering=1)
         run.traj.write("t_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n")
@@ -455,6 +459,24 @@ def snapshot(run):
         if disk_full.is_enospc(e):
             raise
         log(f"WARNING bed export at t = {t:.5g} s failed: {e}")
+
+
+def transport(run, ids):
+    """A periodic bed's bedload: yade/transport.csv after the release, yade/bedload/<t>.csv
+    at the fluid's writes (bedload_rate.py)."""
+    import bedload_rate
+    run.transport = bedload_rate.TransportRecorder(run.case, run.out, ids)
+    every = run.N * bedload_rate.SAMPLE_EVERY_EXCHANGES
+    O.engines = O.engines + [
+        runner(lambda: _transport_sample(run), "transport", iterPeriod=every, initRun=False),
+        runner(lambda: run.transport.snapshot(run.t_exchange()), "bedload_snapshot",
+               iterPeriod=run.write_every(), initRun=True)]
+
+
+@stops_on_full_disk
+def _transport_sample(run):
+    if not run.held:           # the bed moves only once released
+        run.transport.sample(run.t())
 
 
 # ---------------------------------------------------------------- spin-up
@@ -723,6 +745,9 @@ def finish(run):
         run.bed.sweep(log)
     if run.recording:
         snapshot(run)
+    if run.transport is not None:
+        run.transport.snapshot(run.t_exchange())
+        run.transport.close()
     if run.bed is not None:
         write_json(os.path.join(run.out, "grain_balance.json"), run.bed.counts())
 

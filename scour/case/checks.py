@@ -13,6 +13,7 @@ from scour.core.errors import CaseError
 
 from .guards import enforce
 from .params import allowed_range
+from .sediment import check_regime
 
 
 def check(case) -> None:
@@ -32,6 +33,8 @@ def check(case) -> None:
             f"and the densities; allowed: within a factor 2")
     if case.scene.kind == "sand_bed":   # geometry and grain size before the steps
         check_sand_bed(case)
+    elif case.scene.kind == "periodic_bed":
+        check_periodic_bed(case)
     elif case.scene.sleep_move_d50 > 0:
         raise CaseError(f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} puts resting "
                         f"grains of a sand bed to sleep, but scene.kind = "
@@ -62,6 +65,7 @@ def check(case) -> None:
                         f"set scene.sleep_move_d50 in (0, 0.1] or sleep_wake_force = 0")
     enforce(case, ("dem_step", "relaxation_time", "rotational_drag"))
     _check_channel(case)
+    check_regime(case)
     enforce(case, ("cfl", "cell_grain"))
     if c.velocity_sampling == "kernel" and c.void_fraction != "kernel":
         raise CaseError("coupling.velocity_sampling = 'kernel' needs coupling.void_fraction = 'kernel'")
@@ -87,26 +91,53 @@ def check(case) -> None:
     _check_write_interval(case)
 
 
+def check_bed(case) -> None:
+    """The deposited bed of a sand_bed or periodic_bed scene (YADE's sand_bed.py asks
+    here, so both sides refuse the same beds)."""
+    (check_periodic_bed if case.scene.kind == "periodic_bed" else check_sand_bed)(case)
+
+
+def check_periodic_bed(case) -> None:
+    """A flat bed over a box periodic in x and y under a slip lid: the bedload channel
+    (scour validate bedload). Its Shields number comes from flow.body_force_m_s2 along
+    x (scour/case/sediment.py), so the box must be the open channel that formula is."""
+    s, g, d = case.scene, case.grains, case.domain
+    if d.kind != "box" or sorted(d.periodic) != ["x", "y"]:
+        raise CaseError(f"scene.kind = 'periodic_bed' needs domain.kind = 'box' with "
+                        f"domain.periodic = 'xy' (got {d.kind!r}, {d.periodic!r}): the bed "
+                        f"repeats along and across the flow")
+    if any(v != 0.0 for v in d.min_m):
+        raise CaseError(f"domain.min_m = {d.min_m}: a periodic bed's box starts at [0, 0, 0] "
+                        f"(the YADE cell's origin)")
+    if "zmax" not in d.slip_face_list:
+        raise CaseError(f"domain.slip_faces = {d.slip_faces!r}: a periodic bed needs "
+                        f"'zmax' there, the free surface as a shear-free lid (its bed shear "
+                        f"is the body force times the water column only then)")
+    bf = case.flow.body_force_m_s2
+    if bf[1] != 0.0 or bf[2] != 0.0 or bf[0] < 0.0:
+        raise CaseError(f"flow.body_force_m_s2 = {bf}: a periodic bed is driven along +x "
+                        f"only, by a slope no bed of grains can balance otherwise (a "
+                        f"vertical part is a hydrostatic pressure, a transverse one turns the "
+                        f"flow off the bed's axes); allowed [g_b, 0, 0] with g_b >= 0")
+    for k, axis in ((0, "x"), (1, "y")):
+        L = d.max_m[k]
+        if L < 10 * g.diameter_m * (1 - 1e-9):
+            raise CaseError(f"domain.max_m[{k}] = {L:g} m: a periodic bed is at least 10 d50 "
+                            f"= {10 * g.diameter_m:g} m long in {axis} (a grain meets its own "
+                            f"image otherwise); allowed >= {10 * g.diameter_m:g} m")
+    if s.frozen_depth_m > 0:
+        raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m: a periodic bed is "
+                        f"not frozen (every grain may move; use scene.fixed_base_m for a "
+                        f"rough base); allowed 0")
+    _check_bed_layers(case)
+
+
 def check_sand_bed(case) -> None:
     """A sand bed that can be deposited and run (YADE's sand_bed.py asks here too)."""
     s, g, d = case.scene, case.grains, case.domain
     if d.kind != "pile_channel":
         raise CaseError("scene.kind = 'sand_bed' needs domain.kind = 'pile_channel'")
-    if not g.rho_kg_m3 > case.fluid.rho_kg_m3:
-        raise CaseError(f"grains.rho_kg_m3 = {g.rho_kg_m3:g} kg/m3 is not above "
-                        f"fluid.rho_kg_m3 = {case.fluid.rho_kg_m3:g} kg/m3: such grains "
-                        f"float, no bed can be deposited (allowed: rho_grains > rho_fluid)")
-    thick = allowed_range(3 * g.diameter_m, 0.8 * d.max_m[2], "m", "g", hi_open=True,
-                          empty=f"3 grain layers (3 d50) must stay below 80 % of "
-                                f"domain.max_m[2] = {d.max_m[2]:g} m: smaller grains or a "
-                                f"deeper channel")
-    if s.bed_thickness_m < 3 * g.diameter_m * (1 - 1e-9):
-        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m is thinner than "
-                        f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): {thick}")
-    if s.bed_thickness_m >= 0.8 * d.max_m[2]:
-        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m leaves under "
-                        f"20 % of domain.max_m[2] = {d.max_m[2]:g} m for the water above: "
-                        f"{thick}")
+    _check_bed_layers(case)
     x0, x1 = s.bed_x_range_m
     if not (0.0 <= x0 < x1 <= d.max_m[0]):
         raise CaseError(f"scene.bed_x_range_m = {s.bed_x_range_m} m must satisfy "
@@ -130,11 +161,6 @@ def check_sand_bed(case) -> None:
     if not s.frozen_depth_m < s.bed_thickness_m and s.frozen_depth_m != 0:
         raise CaseError(f"scene.frozen_depth_m = {s.frozen_depth_m:g} m must be below "
                         f"scene.bed_thickness_m = {s.bed_thickness_m:g} m")
-    if not s.fixed_base_m < s.bed_thickness_m - 2 * g.diameter_m and s.fixed_base_m != 0:
-        fit = allowed_range(0.0, s.bed_thickness_m - 2 * g.diameter_m, "m", "g", hi_open=True,
-                            empty="the bed is not thicker than 2 d50")
-        raise CaseError(f"scene.fixed_base_m = {s.fixed_base_m:g} m leaves less than 2 d50 of "
-                        f"free bed under scene.bed_thickness_m = {s.bed_thickness_m:g} m: {fit}")
     if 0 < s.frozen_depth_m < 2 * g.diameter_m:
         deep = allowed_range(2 * g.diameter_m, s.bed_thickness_m, "m", "g", hi_open=True,
                              empty="the bed is not thicker than 2 d50")
@@ -144,6 +170,32 @@ def check_sand_bed(case) -> None:
     if len(tile) != 2 or (any(tile) and not all(t >= 10 * g.diameter_m for t in tile)):
         raise CaseError(f"scene.bed_tile_m = {tile} m: two lengths [Lx, Ly], each at least "
                         f"10 d50 = {10 * g.diameter_m:g} m, or [0, 0] for no tiling")
+
+
+def _check_bed_layers(case) -> None:
+    """What every deposited bed needs: grains that sink, at least 3 layers under the
+    water, a free bed above the fixed base, no finer than the sand, not too many."""
+    s, g, d = case.scene, case.grains, case.domain
+    if not g.rho_kg_m3 > case.fluid.rho_kg_m3:
+        raise CaseError(f"grains.rho_kg_m3 = {g.rho_kg_m3:g} kg/m3 is not above "
+                        f"fluid.rho_kg_m3 = {case.fluid.rho_kg_m3:g} kg/m3: such grains "
+                        f"float, no bed can be deposited (allowed: rho_grains > rho_fluid)")
+    thick = allowed_range(3 * g.diameter_m, 0.8 * d.max_m[2], "m", "g", hi_open=True,
+                          empty=f"3 grain layers (3 d50) must stay below 80 % of "
+                                f"domain.max_m[2] = {d.max_m[2]:g} m: smaller grains or a "
+                                f"deeper channel")
+    if s.bed_thickness_m < 3 * g.diameter_m * (1 - 1e-9):
+        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m is thinner than "
+                        f"3 grain layers (3 d50 = {3 * g.diameter_m:g} m): {thick}")
+    if s.bed_thickness_m >= 0.8 * d.max_m[2]:
+        raise CaseError(f"scene.bed_thickness_m = {s.bed_thickness_m:g} m leaves under "
+                        f"20 % of domain.max_m[2] = {d.max_m[2]:g} m for the water above: "
+                        f"{thick}")
+    if not s.fixed_base_m < s.bed_thickness_m - 2 * g.diameter_m and s.fixed_base_m != 0:
+        fit = allowed_range(0.0, s.bed_thickness_m - 2 * g.diameter_m, "m", "g", hi_open=True,
+                            empty="the bed is not thicker than 2 d50")
+        raise CaseError(f"scene.fixed_base_m = {s.fixed_base_m:g} m leaves less than 2 d50 of "
+                        f"free bed under scene.bed_thickness_m = {s.bed_thickness_m:g} m: {fit}")
     if g.real_d50_m > 0 and g.diameter_m < g.real_d50_m:
         raise CaseError(f"grains.diameter_m = {g.diameter_m:g} m is smaller than the sand it "
                         f"stands for (grains.real_d50_m = {g.real_d50_m:g} m): "

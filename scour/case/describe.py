@@ -24,7 +24,7 @@ def check_lines(c) -> list:
                    f"{c.fluid.turbulence}, dt {c.coupling.dt_fluid_s:g} s, Courant {co:.2g} "
                    f"(u {u:.3g} m/s, cell {dx:.3g} m){extra})")
         return out
-    if c.scene.kind == "sand_bed":
+    if c.scene.kind in ("sand_bed", "periodic_bed"):
         out.append(f"case {c.name}: sediment: {describe_sediment(c)}")
     out.append(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
                f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
@@ -45,7 +45,7 @@ def launch_lines(c, out_dir) -> list:
         out.append(f"[scour] {c.name}: fluid only (no YADE), {c.n_cells} cells, "
                    f"{c.run.fluid_ranks} rank(s), turbulence {c.fluid.turbulence} -> {out_dir}")
         return out
-    if c.scene.kind == "sand_bed":
+    if c.scene.kind in ("sand_bed", "periodic_bed"):
         n = sediment_numbers(c)
         out.append(f"[scour] {c.name}: {describe_sediment(c)}")
         if not n["clear_water"]:

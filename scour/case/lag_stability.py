@@ -45,7 +45,7 @@ def scene_fluid_fraction(case) -> tuple:
     if s.kind == "floor_layer":
         pitch = d * (1.0 + s.layer_gap_over_d)
         eps, what = 1.0 - Vp / pitch ** 3, f"floor_layer lattice, pitch {pitch:.3g} m"
-    elif s.kind == "sand_bed":
+    elif s.kind in ("sand_bed", "periodic_bed"):
         eps, what = BED_EPS, "deposited sand bed"
     else:
         Vc, _ = smallest_cell_volume_m3(case)

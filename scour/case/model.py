@@ -134,15 +134,18 @@ class Case:
     def bed_grain_estimate(self) -> int:
         """Grains of a sand bed at packing 0.6 (the deposit decides the exact count)."""
         s, g = self.scene, self.grains
-        if s.kind != "sand_bed":
+        if s.kind not in ("sand_bed", "periodic_bed"):
             return 0
         W = self.domain.max_m[1] - self.domain.min_m[1]
+        d = g.diameter_m
+        mean_d3 = d ** 3 * (1 + g.diameter_spread ** 2)     # uniform spread, to 2nd order
+        if s.kind == "periodic_bed":
+            L = self.domain.max_m[0] - self.domain.min_m[0]
+            return int(0.6 * L * W * s.bed_thickness_m / (math.pi / 6 * mean_d3))
         vol = (s.bed_x_range_m[1] - s.bed_x_range_m[0]) * W * s.bed_thickness_m
         D = self.pile.diameter_m
         vol -= (self.pile.count * (D * D if self.pile.shape == "square" else math.pi * 0.25 * D * D)
                 * s.bed_thickness_m)
-        d = g.diameter_m
-        mean_d3 = d ** 3 * (1 + g.diameter_spread ** 2)     # uniform spread, to 2nd order
         return int(0.6 * vol / (math.pi / 6 * mean_d3))
 
     @property
@@ -155,7 +158,7 @@ class Case:
         """The top of the sand bed the channel's current runs over (m; 0: none): a
         sand_bed scene's, and also a fluid case's written for a user's script that
         deposits the bed itself (`scour fluid-case` of a bed case, scene.kind none)."""
-        if self.domain.kind != "pile_channel":
+        if self.domain.kind != "pile_channel" and self.scene.kind != "periodic_bed":
             return 0.0
         return self.scene.bed_thickness_m
 
@@ -169,7 +172,7 @@ class Case:
         s = self.scene
         if s.kind == "none":
             return 0
-        if s.kind == "sand_bed":
+        if s.kind in ("sand_bed", "periodic_bed"):
             return self.bed_grain_estimate
         if s.kind == "floor_layer":
             return s.layer_counts[0] * s.layer_counts[1] * s.layer_counts[2]

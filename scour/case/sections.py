@@ -223,13 +223,20 @@ class Flow(Section):
                                    "periodic along it (domain.periodic); the fluid's p "
                                    "has no hydrostatic part, so this is all the gravity "
                                    "it feels")
+    # what the user means to simulate: a stated regime the far-field Shields number
+    # contradicts is refused (scour/case/checks.py), so a bed that moves from the start
+    # is not mistaken for clear-water scour
+    regime: str = si("", "", choices=("", "clear_water", "live_bed"),
+                     doc="the sediment regime the case is meant to be in: 'clear_water' "
+                         "(far-field Shields number below critical, refused otherwise), "
+                         "'live_bed' (above it, refused otherwise), '' (not stated)")
     initial_crossflow_m_s: float = si("m/s", 0.0, lo=-10.0, hi=10.0,
                                       doc="a uniform transverse velocity in the initial "
                                           "field: breaks the exact symmetry of mesh and "
                                           "inflow, so the wake can start shedding")
 
 
-SCENES = ("none", "single_sphere", "floor_layer", "leaving_grain", "sand_bed")
+SCENES = ("none", "single_sphere", "floor_layer", "leaving_grain", "sand_bed", "periodic_bed")
 
 
 @dataclass(frozen=True)
@@ -237,8 +244,9 @@ class Scene(Section):
     kind: str = si("", "single_sphere", choices=SCENES,
                    doc="what the YADE script builds: nothing (a fluid-only run: no YADE, "
                        "no coupling), one sphere, a layer of grains on the floor, one "
-                       "grain launched out of the fluid box, or a deposited sand bed "
-                       "around the pile (pile_channel)")
+                       "grain launched out of the fluid box, a deposited sand bed "
+                       "around the pile (pile_channel), or a flat deposited bed over a "
+                       "box periodic in x and y (no pile: the bedload channel)")
     centre_m: list = si("m", [0.05, 0.05, 0.05], doc="single_sphere/leaving_grain: start centre")
     velocity_m_s: list = si("m/s", [0.0, 0.0, 0.0], doc="initial grain velocity")
     layer_counts: list = si("1", [10, 10, 10], lo=1, hi=10000,
@@ -252,7 +260,8 @@ class Scene(Section):
                               doc="DEM-only time to let grains settle before coupling starts")
     floor: bool = si("", True, doc="a rigid floor at domain.min_m[2] in DEM")
     bed_thickness_m: float = si("m", 0.0, lo=0.0, hi=100.0,
-                                doc="sand_bed: initial bed surface above the floor z = 0")
+                                doc="sand_bed, periodic_bed: initial bed surface above the "
+                                    "floor z = 0")
     bed_x_range_m: list = si("m", [0.0, 0.0], lo=0.0, hi=1.0e4,
                              doc="sand_bed: the bed's extent along the channel [x0, x1] "
                                  "(full width)")
@@ -262,7 +271,8 @@ class Scene(Section):
                                    "seen by the fluid; they wake when the local surface comes "
                                    "this close (yade_scripts/freezing.py; 0: none frozen)")
     fixed_base_m: float = si("m", 0.0, lo=0.0, hi=100.0,
-                             doc="sand_bed: grains whose centre is below this height above "
+                             doc="sand_bed, periodic_bed: grains whose centre is below this "
+                                 "height above "
                                  "the floor are fixed for the whole run: a rough base standing "
                                  "for the sand under the modelled bed (on the smooth floor a "
                                  "thin bed slides as a sheet, docs/scour.md); still seen by the "
@@ -311,7 +321,8 @@ class Scene(Section):
                               "the tile is deposited periodic in x and y, so its copies join "
                               "without a seam")
     spinup_time_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
-                              doc="sand_bed: coupled time with the grains held fixed, so the "
+                              doc="sand_bed, periodic_bed: coupled time with the grains held "
+                                  "fixed, so the "
                                   "current develops over the bed before it can move grains "
                                   "(the start from rest kicks the bed otherwise)")
     expected_Re: float = si("1", 0.0, lo=0.0, hi=1.0e6,

@@ -138,8 +138,10 @@ def internal_values(model: str, inflow=None, at_rest: bool = False) -> dict:
 
 
 def write_fields(write, fluid_dir: Path, patches: dict, model: str, inflow=None,
-                 at_rest: bool = False, crossflow: float = 0.0, wall_velocity=None) -> None:
-    """write(path, entries, cls, location): render_foam's dictionary writer."""
+                 at_rest: bool = False, crossflow: float = 0.0, wall_velocity=None,
+                 start=None) -> None:
+    """write(path, entries, cls, location): render_foam's dictionary writer.
+    start: {field: per-cell values} that replace the uniform initial values."""
     bcs = boundary_fields(patches, model, inflow, wall_velocity)
     init = internal_values(model, inflow, at_rest)
     if crossflow:
@@ -149,6 +151,7 @@ def write_fields(write, fluid_dir: Path, patches: dict, model: str, inflow=None,
             init[f] = float(inflow[f].mean())
     for f, bc in bcs.items():
         cls = "volVectorField" if f == "U" else "volScalarField"
+        value = _values(start[f]) if start and f in start else Field(init[f])
         write(Path(fluid_dir) / "0" / f, {"dimensions": DIMENSIONS[f],
-                                          "internalField": Field(init[f]),
+                                          "internalField": value,
                                           "boundaryField": bc}, cls, "0")

@@ -298,8 +298,15 @@ def write_fields(case: Case, fluid_dir: Path) -> None:
     model = case.fluid.turbulence
     if case.domain.kind == "box":
         patches = box_patches(case.domain)
+        start = None
+        if case.scene.kind == "periodic_bed" and any(case.flow.body_force_m_s2):
+            from . import bed_channel_start
+            start = bed_channel_start.fields(case)
+            if model not in render_fields.RAS_MODELS:   # only U is a field of every model
+                start = {"U": start["U"]}
         render_fields.write_fields(_write, fluid_dir, {p[0]: p[1] for p in patches}, model,
-                                   wall_velocity={p[0]: p[3] for p in patches if p[3]})
+                                   wall_velocity={p[0]: p[3] for p in patches if p[3]},
+                                   start=start)
         return
     from . import inflow_profile
 

@@ -43,7 +43,7 @@ def prepare(case: case_mod.Case, run_dir: Path) -> Path:
     run_dir = fresh_run_dir(run_dir)
     case_mod.save_json(case, run_dir / "case.json")
     fluid = make_fluid(case, run_dir / "fluid", run_dir, coupled=not case.fluid_only)
-    if case.scene.kind == "sand_bed":
+    if case.scene.kind in ("sand_bed", "periodic_bed"):
         deposit_bed(run_dir)
     if case.run.fluid_ranks > 1:
         decompose(fluid, run_dir)
