@@ -132,6 +132,9 @@ def cmd_validate(args) -> int:
     if args.what == "settling":
         from scour.validate import settling
         return settling.command(args)
+    if args.what == "bedload":
+        from scour.validate import bedload
+        return bedload.command(args)
     from scour.validate import rigid_pile
     return rigid_pile.command(args)
 
@@ -239,14 +242,20 @@ def main(argv=None) -> int:
                         "time, U_x at z = 3 and 20 mm, bed change behind the pile) as CSV/PNG")
     e.set_defaults(fn=cmd_export_bed)
     v = sub.add_parser("validate", help="run a validation against experiment")
-    v.add_argument("what", choices=["settling", "rigid-pile"],
+    v.add_argument("what", choices=["settling", "rigid-pile", "bedload"],
                    help="settling: ten Cate et al. (2002) sphere settling; rigid-pile: "
-                        "Roulund et al. (2005) pile on a rigid bed, mesh series")
+                        "Roulund et al. (2005) pile on a rigid bed, mesh series; bedload: "
+                        "threshold and rate on a flat periodic bed against Wong & Parker "
+                        "(2006) and Meyer-Peter & Mueller (1948)")
     v.add_argument("--case", default="all", choices=["E1", "E2", "E3", "E4", "all"],
                    help="settling case")
     v.add_argument("--levels", help="rigid-pile mesh levels, comma-separated "
                                     "(xcoarse,coarse,medium,fine; default xcoarse,coarse,medium)")
     v.add_argument("--fluid-ranks", type=int, help="OpenFOAM ranks K (rigid-pile)")
+    v.add_argument("--grains", default="coarse", help="bedload: coarse (the demo's grains, "
+                   "cases/bedload-coarse) or paper (the paper's sand, cases/bedload-paper)")
+    v.add_argument("--shields", help="bedload: Shields numbers, comma-separated (default "
+                   "0.03,0.06,0.1,0.2,0.3,0.45,0.6)")
     v.add_argument("--out", help="output folder (default runs/validate-<what>)")
     v.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
                    help="override a model setting for every case (repeatable)")

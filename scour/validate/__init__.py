@@ -4,4 +4,5 @@
 
     settling.py    ten Cate et al. (2002) E1-E4
     rigid_pile.py  Roulund et al. (2005), pile on a rigid bed, mesh series
+    bedload.py     threshold and bedload rate on a flat periodic bed
 """

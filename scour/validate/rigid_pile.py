@@ -54,6 +54,41 @@ def run_level(level: str, out: Path, extra=()) -> dict:
     return m
 
 
+def grid_uncertainty(values: list, cells: list) -> dict:
+    """Richardson extrapolation and the grid-convergence index of the finest of three
+    levels (Roache's GCI with safety factor 1.25, in the procedure of Celik et al. 2008,
+    J. Fluids Eng. 130, 078001), values and cells coarsest first. The refinement
+    ratios are (cells ratio)^(1/3); the observed order p solves
+        p = |ln|e32/e21| + ln((r21^p - s)/(r32^p - s))| / ln r21,  s = sign(e32/e21),
+    by fixed-point iteration. Oscillating or unchanged values give no order: said so."""
+    import math
+    f3, f2, f1 = values
+    r21 = (cells[2] / cells[1]) ** (1 / 3)
+    r32 = (cells[1] / cells[0]) ** (1 / 3)
+    e21, e32 = f1 - f2, f2 - f3
+    out = {"r21": r21, "r32": r32, "change_fine_pct": 100 * abs(e21 / f1)}
+    if e21 == 0 or e32 == 0:
+        return dict(out, order=None, note="two levels give the same value")
+    if e32 / e21 < 0:
+        return dict(out, order=None, note="oscillatory convergence: the changes alternate in "
+                                          "sign, so no order and no GCI")
+    s = 1.0
+    p = abs(math.log(abs(e32 / e21))) / math.log(r21)
+    for _ in range(100):
+        p_new = abs(math.log(abs(e32 / e21)) + math.log((r21 ** p - s) / (r32 ** p - s))) \
+            / math.log(r21)
+        if abs(p_new - p) < 1e-10:
+            break
+        p = p_new
+    ext = (r21 ** p * f1 - f2) / (r21 ** p - 1)
+    gci = 1.25 * abs(e21 / f1) / (r21 ** p - 1)
+    out.update(order=p, extrapolated=ext, gci_fine_pct=100 * gci)
+    if abs(e21) > abs(e32):
+        out["note"] = ("the change grows with refinement: not in the asymptotic range, the "
+                       "GCI is no bound")
+    return out
+
+
 def write_convergence(rows: list, out: Path) -> dict:
     tables.write_csv(out / "convergence.csv", COLUMNS, rows)
     lines = tables.markdown(COLUMNS, rows)
@@ -63,8 +98,23 @@ def write_convergence(rows: list, out: Path) -> dict:
         change = abs(b - a) / abs(b)
         lines.append(f"\nAmplification maximum, {rows[-2]['level']} -> {rows[-1]['level']}: "
                      f"{100 * change:.1f} % change (target < 10 %).")
+    gci = {}
+    if len(rows) >= 3:
+        last = rows[-3:]
+        for key in ("tau_amplification_max", "separation_x_over_D_from_front"):
+            vals = [r.get(key) for r in last]
+            if all(isinstance(v, (int, float)) for v in vals):
+                g = grid_uncertainty(vals, [r["cells"] for r in last])
+                gci[key] = g
+                lines.append(f"\n{key}, {' -> '.join(r['level'] for r in last)}: "
+                             + (f"observed order {g['order']:.2f}, Richardson extrapolation "
+                                f"{g['extrapolated']:.4g}, GCI of the finest "
+                                f"{g['gci_fine_pct']:.1f} %" if g.get("order") is not None
+                                else f"change {g['change_fine_pct']:.1f} %")
+                             + (f" ({g['note']})" if g.get("note") else ""))
+        write_json(out / "grid_uncertainty.json", gci)
     write_text(out / "convergence.md", "\n".join(lines) + "\n")
-    return {"tau_max_change_two_finest": change}
+    return {"tau_max_change_two_finest": change, "grid_uncertainty": gci}
 
 
 def main(levels, out: Path, extra=()) -> list:
