@@ -10,6 +10,21 @@ from .lag_stability import analyse as analyse_lag
 from .sediment import describe as describe_sediment, numbers as sediment_numbers
 
 
+SHEET_FLOW_SHIELDS = 1.0
+
+
+def sheet_flow_warnings(c) -> list:
+    """A Shields number beyond the bedload regime: the bed is carried as a sheet down
+    to its fixed base, outside every bedload law (fitted to about 0.2-0.3) and every
+    scour reference."""
+    n = sediment_numbers(c)
+    if n["shields"] <= SHEET_FLOW_SHIELDS:
+        return []
+    return [f"Shields number {n['shields']:.3g} > {SHEET_FLOW_SHIELDS:g}: sheet flow, the "
+            f"mobile bed is carried down to its fixed base; the bedload laws (Wong & Parker, "
+            f"MPM) hold to about 0.3 (lower the flow or the body force, or coarsen the grains)"]
+
+
 def stability_warnings(c, prefix: str) -> list:
     return [f"{prefix}{w}" for w in stability_findings(c)]
 
@@ -26,6 +41,7 @@ def check_lines(c) -> list:
         return out
     if c.scene.kind in ("sand_bed", "periodic_bed"):
         out.append(f"case {c.name}: sediment: {describe_sediment(c)}")
+        out += [f"case {c.name}: WARNING {w}" for w in sheet_flow_warnings(c)]
     out.append(f"case {c.name}: ok ({c.n_grains} grains, {c.n_cells} cells, "
                f"dt_fluid {c.coupling.dt_fluid_s:g} s, dt_dem {c.coupling.dt_dem_s:.4g} s, "
                f"DEM critical {c.dem_critical_step_s:.4g} s, tau_p "
@@ -52,6 +68,7 @@ def launch_lines(c, out_dir) -> list:
             out.append(f"[scour] WARNING: far-field Shields {n['shields']:.4f} is above the "
                        f"critical {n['shields_critical']:.4f}: live-bed conditions, the whole "
                        f"bed moves")
+        out += [f"[scour] WARNING: {w}" for w in sheet_flow_warnings(c)]
     out.append(f"[scour] {c.name}: {c.n_grains} grains, {c.n_cells} cells, "
                f"{c.run.fluid_ranks} fluid rank(s), grain Re {c.settling_Re:.3g}, "
                f"St {c.stokes_number:.3g} -> {out_dir}")

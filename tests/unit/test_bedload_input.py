@@ -99,3 +99,12 @@ def test_the_laws_are_the_published_ones():
     assert abs(pb.q_star_wong_parker(0.0495 + 0.04) - 3.97 * 0.04 ** 1.5) < 1e-15
     assert abs(pb.q_star_mpm(0.147) - 8 * 0.1 ** 1.5) < 1e-15
     assert pb.q_star_wong_parker(0.03) == 0.0 and pb.q_star_mpm(0.03) == 0.0
+
+
+def test_sheet_flow_is_warned_with_its_shields_number():
+    from scour.case.describe import check_lines
+    base = load()
+    lines = check_lines(load(*bedload.point_overrides(base, 1.5)))
+    warn = [x for x in lines if "sheet flow" in x]
+    assert len(warn) == 1 and "1.5" in warn[0] and "fixed base" in warn[0]
+    assert not any("sheet flow" in x for x in check_lines(load(*bedload.point_overrides(base, 0.6))))
