@@ -256,6 +256,10 @@ def main(argv=None) -> int:
                    "cases/bedload-coarse) or paper (the paper's sand, cases/bedload-paper)")
     v.add_argument("--shields", help="bedload: Shields numbers, comma-separated (default "
                    "0.03,0.06,0.1,0.2,0.3,0.45,0.6)")
+    v.add_argument("--baseline", default="hydroforce",
+                   help="bedload: YADE's 1-D HydroForceEngine model on the same bed beside "
+                        "ours: hydroforce (mean flow), hydroforce-fluctuations (its random "
+                        "walk, not repeatable) or none")
     v.add_argument("--out", help="output folder (default runs/validate-<what>)")
     v.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
                    help="override a model setting for every case (repeatable)")

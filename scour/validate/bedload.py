@@ -9,8 +9,11 @@ coupling model of the scour cases. Per point, under OUT/theta-<theta>/:
     run/           the coupled run (scour run)
     metrics.json   postproc.bedload.analyse: q*, the Shields number at the measured
                    bed surface, the laws at that Shields number
+    hydroforce/    the baseline on the same bed: YADE's HydroForceEngine (1-D fluid,
+                   hydroforce_baseline.py), unless --baseline none
 and in OUT/:
-    bedload.csv    shields, q_star (+- stderr), q_star_wong_parker, q_star_mpm, ...
+    bedload.csv    shields, q_star (+- stderr), q_star_hydroforce, q_star_wong_parker,
+                   q_star_mpm, ...
     bedload.png    q* against the Shields number, with both laws and the threshold
     metrics.json   critical_shields, its criterion, d_star, Soulsby & Whitehouse's value
 A point whose metrics.json exists, made from the same case and settings, is not run
@@ -40,11 +43,14 @@ from scour.core.paths import ROOT
 from scour.launch import run as run_mod
 from scour.launch.prepare import check_out
 
+from . import hydroforce_baseline
+
 CASES = {"coarse": "bedload-coarse", "paper": "bedload-paper"}
 DEFAULT_SHIELDS = (0.03, 0.06, 0.1, 0.2, 0.3, 0.45, 0.6)
 Q_STAR_REFERENCE = 1e-3
 COURANT = 0.5
-COLUMNS = ["shields_target", "shields", "shields_nominal", "q_star", "q_star_stderr", "q_star_wong_parker",
+COLUMNS = ["shields_target", "shields", "shields_nominal", "q_star", "q_star_stderr",
+           "q_star_hydroforce", "q_star_hydroforce_stderr", "q_star_wong_parker",
            "q_star_mpm", "ratio_to_wong_parker", "n_moving_mean", "rate_drift",
            "bed_surface_m", "body_force_m_s2", "dt_fluid_s", "simulated_s", "wall_s"]
 
@@ -141,6 +147,11 @@ def plot(rows: list, crit: dict, theta_sw: float, path: Path, title: str) -> Non
     up = q > floor
     ax.errorbar(th_m[up], q[up], yerr=np.array([r["q_star_stderr"] for r in rows])[up],
                 fmt="o", color="C0", label="3-D VANS-DEM (ours)")
+    hfe = [(r["shields_target"], r["q_star_hydroforce"]) for r in rows
+           if r.get("q_star_hydroforce") is not None]
+    if hfe:
+        ax.plot([t for t, _ in hfe], [max(q, floor) for _, q in hfe], "s", color="C1",
+                mfc="none", label="HydroForceEngine 1-D (YADE)")
     if (~up).any():
         ax.plot(th_m[~up], np.full((~up).sum(), floor), "v", color="C0", mfc="none",
                 label=f"ours, q* < {floor:g} (bed at rest)")
@@ -160,7 +171,8 @@ def plot(rows: list, crit: dict, theta_sw: float, path: Path, title: str) -> Non
     plt.close(fig)
 
 
-def validate(which: str = "coarse", out=None, shields=DEFAULT_SHIELDS, extra=()) -> dict:
+def validate(which: str = "coarse", out=None, shields=DEFAULT_SHIELDS, extra=(),
+             baseline: str = "hydroforce") -> dict:
     if which not in CASES:
         raise case_mod.CaseError(f"scour validate bedload --grains {which!r}: allowed "
                                  f"{', '.join(CASES)}")
@@ -174,16 +186,28 @@ def validate(which: str = "coarse", out=None, shields=DEFAULT_SHIELDS, extra=())
         case_mod.load(ROOT / "cases" / name, point_overrides(base, th) + list(extra))
         check_out(point_dir(out, th) / "run")
     rows = []
+    if baseline not in hydroforce_baseline.CHOICES:
+        raise case_mod.CaseError(f"--baseline {baseline!r}: allowed "
+                                 f"{', '.join(hydroforce_baseline.CHOICES)}")
     for th in shields:
         m = run_point(name, th, out, extra)
-        rows.append({k: m.get(k) for k in COLUMNS})
+        row = {k: m.get(k) for k in COLUMNS}
+        c = case_mod.load(ROOT / "cases" / name, m["overrides"])
+        b = hydroforce_baseline.run(c, th, point_dir(out, th), baseline)
+        if b is not None:
+            row.update(q_star_hydroforce=b["q_star"], q_star_hydroforce_stderr=b["q_star_stderr"])
+        rows.append(row)
     n = sediment.numbers(base)
     crit = critical_shields(rows)
-    summary = dict(crit, case=name, d_star=n["d_star"],
+    hfe_rows = [{"shields": r["shields_target"], "q_star": r["q_star_hydroforce"]}
+                for r in rows if r.get("q_star_hydroforce") is not None]
+    summary = dict(crit, case=name, d_star=n["d_star"], baseline=baseline,
                    critical_shields_soulsby_whitehouse=n["shields_critical"],
                    critical_ratio=(crit["critical_shields"] / n["shields_critical"]
                                    if crit["critical_shields"] else None),
-                   points=len(rows))
+                   points=len(rows),
+                   critical_shields_hydroforce=(critical_shields(hfe_rows)["critical_shields"]
+                                                if hfe_rows else None))
     tables.write_csv(out / "bedload.csv", COLUMNS, rows)
     write_json(out / "metrics.json", summary)
     plot(rows, crit, n["shields_critical"], out / "bedload.png",
@@ -202,7 +226,7 @@ def command(args) -> int:
                                      f"e.g. 0.05,0.1,0.3") from None
         if any(not math.isfinite(v) for v in shields):
             raise case_mod.CaseError(f"--shields {args.shields!r}: finite numbers only")
-    res = validate(args.grains, args.out, shields, list(args.set or []))
+    res = validate(args.grains, args.out, shields, list(args.set or []), args.baseline)
     s = res["summary"]
     crit = s["critical_shields"]
     print(f"[validate] bedload {s['case']}: critical Shields "
