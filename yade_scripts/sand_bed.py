@@ -166,28 +166,23 @@ def _periodic_case(case):
 def bed_parameters(case):
     """Every input the deposited bed depends on (and nothing else)."""
     g, p = case["grains"], case["pile"]
-    if _periodic(case):
-        T = float(case["scene"]["bed_thickness_m"])
-        return {"algorithm": ALGORITHM, "scene": "periodic_bed",
-                "d50_m": float(g["diameter_m"]), "diameter_spread": float(g["diameter_spread"]),
-                "rho_kg_m3": float(g["rho_kg_m3"]), "contact_time_s": float(g["contact_time_s"]),
-                "restitution": float(g["restitution"]), "friction": float(g["friction"]),
-                "bed_thickness_m": T, "cell_m": [float(v) for v in case["domain"]["max_m"][:2]],
-                "seed": int(case["scene"]["seed"]),
-                "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
-                "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"])}
-    T, x0, x1 = _bed(case)
-    return {
+    T = float(case["scene"]["bed_thickness_m"])
+    common = {
         "algorithm": ALGORITHM,
         "d50_m": float(g["diameter_m"]), "diameter_spread": float(g["diameter_spread"]),
         "rho_kg_m3": float(g["rho_kg_m3"]), "contact_time_s": float(g["contact_time_s"]),
         "restitution": float(g["restitution"]), "friction": float(g["friction"]),
-        "bed_thickness_m": T, "bed_x_range_m": [x0, x1],
-        "width_m": _width(case),
-        "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
-        "seed": int(case["scene"]["seed"]),
+        "bed_thickness_m": T, "seed": int(case["scene"]["seed"]),
         "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
         "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"]),
+    }
+    if _periodic(case):
+        return common | {"scene": "periodic_bed",
+                         "cell_m": [float(v) for v in case["domain"]["max_m"][:2]]}
+    _, x0, x1 = _bed(case)
+    return common | {
+        "bed_x_range_m": [x0, x1], "width_m": _width(case),
+        "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
     } | ({"bed_tile_m": _tile(case), "bed_tiling": TILING}     # untiled keys unchanged
          if _tile(case) else {})
 

@@ -26,6 +26,11 @@ from scour.core.errors import CaseError
 KAPPA = 0.41
 
 
+def roughness_length_m(d50_m: float) -> float:
+    """z0 = k_s / 30 with Nikuradse's k_s = 2.5 d50: the flat sand bed's roughness."""
+    return 2.5 * d50_m / 30.0
+
+
 def _gravity(case) -> float:
     return math.sqrt(sum(c * c for c in case.run.gravity_m_s2))
 
@@ -59,7 +64,7 @@ def numbers(case) -> dict:
     d = case.grains.diameter_m
     nu, V, D = case.fluid.nu_m2_s, case.flow.mean_velocity_m_s, case.pile.diameter_m
     h = case.domain.max_m[2] - case.scene.bed_thickness_m
-    z0 = 2.5 * d / 30.0
+    z0 = roughness_length_m(d)
     u_star = KAPPA * V / (math.log(h / z0) - 1.0)
     theta = _shields(case, u_star)
     ds = d_star(case)

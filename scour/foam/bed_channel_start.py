@@ -17,7 +17,9 @@ import math
 
 import numpy as np
 
-KAPPA, CMU = 0.41, 0.09
+from scour.case.sediment import KAPPA, roughness_length_m
+
+CMU = 0.09
 K_FLOOR = 0.1
 
 
@@ -34,7 +36,7 @@ def fields(case) -> dict:
     T, H = case.scene.bed_thickness_m, case.domain.max_m[2]
     h = H - T
     u_star = math.sqrt(case.flow.body_force_m_s2[0] * h)
-    z0 = 2.5 * case.grains.diameter_m / 30.0
+    z0 = roughness_length_m(case.grains.diameter_m)
     s = np.clip(cell_heights(case) - T, 0.0, h)
     u = np.where(s > 0, u_star / KAPPA * np.log1p(s / z0), 0.0)
     taper = np.maximum(1.0 - s / h, K_FLOOR)

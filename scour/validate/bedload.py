@@ -63,8 +63,8 @@ def point_overrides(base: case_mod.Case, theta: float) -> list:
     g_b = sediment.body_force_for_shields(base, theta)
     h = base.domain.max_m[2] - base.scene.bed_thickness_m
     u_star = math.sqrt(g_b * h)
-    z0 = 2.5 * base.grains.diameter_m / 30.0
-    u_top = u_star / 0.41 * math.log1p(h / z0)
+    z0 = sediment.roughness_length_m(base.grains.diameter_m)
+    u_top = u_star / sediment.KAPPA * math.log1p(h / z0)
     dx = base.domain.cell_size_m[0]
     dt_dem = base.coupling.dt_fluid_s / base.coupling.dem_steps_per_exchange
     dt = min(base.coupling.dt_fluid_s, COURANT * dx / u_top)

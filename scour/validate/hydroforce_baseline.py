@@ -43,12 +43,14 @@ def first_snapshot(run_dir: Path) -> Path:
     return files[0]
 
 
-def config(c: case_mod.Case, theta: float, run_dir: Path, out: Path, fluctuations: bool) -> dict:
+def write_bed(run_dir: Path, bed: Path) -> None:
+    """The grains as the 3-D run started them, in the bed-cache format the script reads."""
     a = np.loadtxt(first_snapshot(run_dir), delimiter=",", skiprows=1, ndmin=2)
-    out.mkdir(parents=True, exist_ok=True)
-    bed = out / "bed.csv"
     write_text(bed, "x_m,y_m,z_m,r_m\n" + "".join(f"{x!r},{y!r},{z!r},{r!r}\n"
                                                  for x, y, z, r in a[:, 1:5]))
+
+
+def config(c: case_mod.Case, theta: float, bed: Path, out: Path, fluctuations: bool) -> dict:
     g = c.grains
     return {"bed_csv": str(bed), "cell_m": list(c.domain.max_m[:2]),
             "bed_top_m": c.scene.bed_thickness_m, "fixed_base_m": c.scene.fixed_base_m,
@@ -68,10 +70,13 @@ def run(c: case_mod.Case, theta: float, point: Path, which: str) -> dict | None:
         return None
     out = point / "hydroforce"
     done = out / "summary.json"
-    cfg = config(c, theta, point / "run", out, which == "hydroforce-fluctuations")
+    bed = out / "bed.csv"
+    cfg = config(c, theta, bed, out, which == "hydroforce-fluctuations")
     old = out / "config.json"
     if done.exists() and old.exists() and read_json(old, "baseline config") == cfg:
         return read_json(done, "baseline summary")
+    out.mkdir(parents=True, exist_ok=True)
+    write_bed(point / "run", bed)
     write_json(old, cfg)
     environment.yadeimport_link()
     env = dict(os.environ, HFE_CONFIG=str(old), OMP_NUM_THREADS="1",
