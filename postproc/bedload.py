@@ -28,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .readers import read_field
+
 AVERAGE_FRACTION = 0.5
 BLOCKS = 5
 SLICE_D50 = 0.25
@@ -100,6 +102,36 @@ def bed_surface(zc: np.ndarray, phi: np.ndarray, d50: float, nominal_top_m: floa
     return {"z_b_m": float(z_b), "phi_bulk": phi_bulk}
 
 
+def flow_profile(run_dir, case, z_b_m: float) -> dict:
+    """The fluid over the bed at the last written time, averaged over each layer of the
+    uniform box mesh (blockMesh orders its cells x fastest, then y, then z): U_x, k and
+    nu_t against z, and the independent check of the flow over the bed, the speed under
+    the slip lid against the rough-bed log law, u/u* = ln(30 h / k_s)/kappa with
+    k_s = 2.5 d50 and h = H - z_b; the bed's effective k_s follows from the same law."""
+    from scour.case import sediment
+    nx, ny, nz = case.domain.cells
+    H = case.domain.max_m[2]
+    dz = H / nz
+    zc = (np.arange(nz) + 0.5) * dz
+    ux = read_field(run_dir, "U")[:, 0].reshape(nz, ny * nx).mean(axis=1)
+    out = {"z_m": zc.tolist(), "u_x_m_s": ux.tolist()}
+    for name in ("k", "nut"):
+        try:
+            out[name] = read_field(run_dir, name).reshape(nz, ny * nx).mean(axis=1).tolist()
+        except (FileNotFoundError, IndexError, ValueError):
+            pass
+    h = H - z_b_m
+    u_star = math.sqrt(case.flow.body_force_m_s2[0] * h)
+    d = case.grains.diameter_m
+    z0_eff = h * math.exp(-sediment.KAPPA * ux[-1] / u_star)
+    out.update(u_star_m_s=u_star,
+               u_lid_over_u_star=float(ux[-1] / u_star),
+               u_lid_over_u_star_log_law=math.log(h / sediment.roughness_length_m(d))
+               / sediment.KAPPA,
+               k_s_effective_over_d50=float(30 * z0_eff / d))
+    return out
+
+
 def analyse(run_dir, case) -> dict:
     """The run's bedload metrics (case: the run's Case)."""
     from scour.case import sediment
@@ -124,4 +156,5 @@ def analyse(run_dir, case) -> dict:
             "average_from_s": rate["average_from_s"], "average_to_s": rate["average_to_s"],
             "n_moving_mean": rate["n_moving_mean"], "grains": int(len(grains)),
             "rate_drift": rate["drift"],
-            "profile": {"z_m": zc.tolist(), "phi": phi.tolist()}}
+            "profile": {"z_m": zc.tolist(), "phi": phi.tolist()},
+            "flow": flow_profile(run_dir, case, surf["z_b_m"])}

@@ -75,6 +75,17 @@ def check(case) -> None:
     if c.history_force != "none" and c.undisturbed_correction != "history":
         raise CaseError(f"coupling.history_force = {c.history_force!r} needs "
                         f"coupling.undisturbed_correction = 'history' (the undisturbed slip)")
+    if c.turbulence_drag_damping > 0 and (c.drag_treatment != "semiImplicit"
+                                          or case.fluid.turbulence != "kOmegaSST"):
+        raise CaseError(f"coupling.turbulence_drag_damping = {c.turbulence_drag_damping:g} "
+                        f"damps the RANS k with the implicit drag coefficient: it needs "
+                        f"coupling.drag_treatment = 'semiImplicit' (is "
+                        f"{c.drag_treatment!r}) and fluid.turbulence = 'kOmegaSST' (is "
+                        f"{case.fluid.turbulence!r}), or 0 (off)")
+    if c.near_bed_profile != "none" and case.fluid.turbulence != "kOmegaSST":
+        raise CaseError(f"coupling.near_bed_profile = {c.near_bed_profile!r} takes the log "
+                        f"law's u* from the RANS k: it needs fluid.turbulence = 'kOmegaSST' "
+                        f"(is {case.fluid.turbulence!r}), or 'none'")
     if c.wall_tangential != "none" and c.wall_lubrication_range <= 0:
         raise CaseError(f"coupling.wall_tangential = {c.wall_tangential!r} acts within "
                         f"coupling.wall_lubrication_range, which is 0 (off): give it a "

@@ -392,6 +392,28 @@ class Coupling(Section):
                                        "blocks: O(log N) per exchange); above "
                                        "history_length every exchange stays apart (exact)")
     rotational_drag: bool = si("", True, doc="Stokes torque pi mu d^3 (omega_f - omega_p)")
+    near_bed_profile: str = si("", "none", choices=("none", "logLaw"),
+                               doc="the fluid velocity a bed grain samples below the first "
+                                   "clear-fluid cell above it: the resolved one ('none'), "
+                                   "or the rough-bed log law (u*/kappa) ln((z - z_d)/z0) "
+                                   "from the local bed surface, u* from the k of that "
+                                   "cell (kOmegaSST only); the cells of about a grain "
+                                   "cannot resolve the rise of the velocity through the "
+                                   "top grain layer (docs/validation-sediment.md)")
+    near_bed_zero_plane_d50: float = si("1", 0.25, lo=0.0, hi=2.0,
+                                        doc="logLaw: the log law's origin z_d this many "
+                                            "grain diameters below the bed surface (where "
+                                            "the fluid fraction crosses 0.7); 0.25 from "
+                                            "HydroForceEngine's mean flow profile over the "
+                                            "coarse bed at Shields 0.2")
+    turbulence_drag_damping: float = si("1", 0.0, lo=0.0, hi=1.0,
+                                        doc="C = 1 - t_mf of a sink -C 2 (K/eps) k on the "
+                                            "RANS k where grains drag on the fluid (the "
+                                            "fluctuations relative to grains at rest decay "
+                                            "at 2 K/eps; 1: a bed at rest, 0: off). The "
+                                            "closure's k otherwise enters the bed "
+                                            "(docs/validation-sediment.md); needs "
+                                            "drag_treatment = 'semiImplicit' and kOmegaSST")
     force_exchange: str = si("", "point", choices=("point", "gaussianSum"),
                              doc="YADE FoamCoupling isGaussianInterp False/True")
     idle_sleep_fraction: float = si("1", 0.0, lo=0.0, hi=0.99,

@@ -244,6 +244,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
                        "reuseOverSigma": repr(c.kernel_reuse_over_sigma),
                        "epsMin": repr(c.eps_min)},
             "sampling": {"velocity": c.velocity_sampling},
+
             "undisturbed": {"correction": c.undisturbed_correction,
                             "length": c.history_length,
                             "exactBlocks": c.history_exact_blocks},
@@ -257,11 +258,30 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
                          "idleSleepFraction": repr(c.idle_sleep_fraction)},
             "diagnostics": {"checkMomentumBalance":
                             "true" if c.check_momentum_balance else "false"},
+            **({"nearBed": near_bed_settings(c)} if c.near_bed_profile != "none" else {}),
         })
 
     _write(fluid_dir / "constant/turbulenceProperties",
            render_fields.turbulence_properties(f.turbulence))
+    if coupled and c.turbulence_drag_damping > 0:
+        # read by the k-omega SST's fvOptions; the type is libyadeCoupling's (no
+        # file: no option, so the cases without it keep their fluid case byte for byte)
+        _write(fluid_dir / "system/fvOptions", {
+            "grainDamping": {"type": "grainDragDamping", "field": "k",
+                             "coefficient": repr(c.turbulence_drag_damping)}})
     return fluid_dir
+
+
+def near_bed_settings(c) -> dict:
+    """couplingProperties' nearBed (nearBedProfile.H): the log law at a bed grain's own
+    height. z0 is the rough bed's (sediment.roughness_length_m) per unit diameter; the
+    surface is where the fluid fraction crosses 0.7 (a solid fraction of half a bulk
+    0.6), the reference cell the first one above it at 0.95."""
+    from scour.case import sediment
+    return {"profile": c.near_bed_profile,
+            "zeroPlaneOverDiameter": repr(c.near_bed_zero_plane_d50),
+            "z0OverDiameter": repr(sediment.roughness_length_m(1.0)),
+            "surfaceFluidFraction": "0.7", "clearFluidFraction": "0.95", "maxGain": "20"}
 
 
 PILE_ROLES = {"inlet": "inlet", "outlet": "outlet", "sides": "symmetry", "top": "symmetry",

@@ -112,6 +112,22 @@ def test_tangential_wall_drag_needs_a_range():
     assert "coupling.wall_tangential" in str(e.value) and "range" in str(e.value)
 
 
+def test_turbulence_drag_damping_needs_the_implicit_drag_and_a_k():
+    # the sink uses the implicit drag coefficient Kimp and acts on the RANS k
+    for over, named in (('coupling.drag_treatment="explicit"', "'explicit'"),
+                        ('fluid.turbulence="laminar"', "'laminar'")):
+        with pytest.raises(case_mod.CaseError) as e:
+            load("coupling.turbulence_drag_damping=1", over,
+                 name=ROOT / "cases" / "bedload-coarse")
+        assert "coupling.turbulence_drag_damping = 1" in str(e.value) and named in str(e.value)
+    with pytest.raises(case_mod.CaseError, match="turbulence_drag_damping"):
+        load("coupling.turbulence_drag_damping=1.5", name=ROOT / "cases" / "bedload-coarse")
+    with pytest.raises(case_mod.CaseError) as e:
+        load('coupling.near_bed_profile="logLaw"', 'fluid.turbulence="laminar"',
+             name=ROOT / "cases" / "bedload-coarse")
+    assert "coupling.near_bed_profile = 'logLaw'" in str(e.value) and "'laminar'" in str(e.value)
+
+
 @pytest.mark.parametrize("override, words", [
     ('domain.periodic="xq"', ["domain.periodic", "'xq'", "distinct axes"]),
     ('domain.periodic="xx"', ["domain.periodic", "'xx'"]),

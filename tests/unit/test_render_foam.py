@@ -98,3 +98,29 @@ def test_a_still_closed_box_is_one_wall_patch(tmp_path):
     c = case_mod.load(ROOT / "cases" / "script-box", ["scene.kind=none"])
     assert render_foam.box_patches(c.domain) == [
         ("walls", "wall", list(render_foam.BOX_FACES.values()), None)]
+
+
+def test_turbulence_drag_damping_is_an_fv_option_only_when_asked(tmp_path):
+    # no file without it: the cases that do not ask keep their fluid case byte for byte
+    c = case_mod.load(ROOT / "cases" / "bedload-coarse", [])
+    render_foam.write_case(c, tmp_path / "off")
+    assert not (tmp_path / "off" / "system" / "fvOptions").exists()
+    c = case_mod.load(ROOT / "cases" / "bedload-coarse", ["coupling.turbulence_drag_damping=0.8"])
+    render_foam.write_case(c, tmp_path / "on")
+    fo = ParsedParameterFile(str(tmp_path / "on" / "system" / "fvOptions"))
+    assert fo["grainDamping"]["type"] == "grainDragDamping"
+    assert fo["grainDamping"]["field"] == "k" and float(fo["grainDamping"]["coefficient"]) == 0.8
+
+
+def test_near_bed_profile_reaches_the_solver_only_when_asked(tmp_path):
+    c = case_mod.load(ROOT / "cases" / "bedload-coarse", [])
+    render_foam.write_case(c, tmp_path / "off")
+    assert "nearBed" not in ParsedParameterFile(
+        str(tmp_path / "off" / "constant" / "couplingProperties"))
+    c = case_mod.load(ROOT / "cases" / "bedload-coarse",
+                      ['coupling.near_bed_profile="logLaw"', "coupling.near_bed_zero_plane_d50=0.5"])
+    render_foam.write_case(c, tmp_path / "on")
+    nb = ParsedParameterFile(str(tmp_path / "on" / "constant" / "couplingProperties"))["nearBed"]
+    assert nb["profile"] == "logLaw" and float(nb["zeroPlaneOverDiameter"]) == 0.5
+    # the rough bed's z0 = k_s/30 with k_s = 2.5 d50, per unit diameter
+    assert abs(float(nb["z0OverDiameter"]) - 2.5 / 30) < 1e-15

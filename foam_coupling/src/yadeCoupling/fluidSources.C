@@ -47,6 +47,7 @@ void Foam::yade::fluidSources::spread
     const vectorList& coupled = forces.coupled();
     const vectorList& Fdrag = forces.drag();
     const scalarList& K = forces.K();
+    const scalarList& Kf = forces.Kfluid();
     const List<DynamicList<label>>& cells = map.cells();
     const List<DynamicList<scalar>>& weights = map.weights();
     forAll(cells, i)
@@ -60,8 +61,9 @@ void Foam::yade::fluidSources::spread
             f[c] -= w*Fexp;
             if (implicit)
             {
-                // -K (U_c - v): implicit in U_c, explicit in v
-                Ki[c] += w*K[i];
+                // -(a K U_c - K v): implicit in U_c, explicit in v; a the
+                // near-bed gain on the grain's sampled velocity (1 if none)
+                Ki[c] += w*Kf[i];
                 KU[c] += w*K[i]*v;
             }
         }

@@ -49,6 +49,7 @@ void Foam::yade::grainForces::compute
     const fluidSampler& fluid,
     const kernelMap& map,
     const undisturbedHistory& history,
+    const nearBedProfile& nearBed,
     const scalar dt,
     const word& timeName
 )
@@ -62,6 +63,9 @@ void Foam::yade::grainForces::compute
     const vectorList& gpS = fluid.gradp();
     const vectorList& aS = fluid.DUDt();
     const vectorList& wS = fluid.curlU();
+    // the flow at a bed grain's height below the resolved cells: a gain on
+    // its sampled velocity (1 without a near-bed profile)
+    const scalarList& gain = nearBed.gain();
 
     force_.setSize(n);      force_ = Zero;
     torque_.setSize(n);     torque_ = Zero;
@@ -71,6 +75,7 @@ void Foam::yade::grainForces::compute
     buoyancy_.setSize(n);   buoyancy_ = Zero;
     addedMass_.setSize(n);  addedMass_ = Zero;
     K_.setSize(n);          K_ = 0;
+    Kfluid_.setSize(n);     Kfluid_ = 0;
     slip_.setSize(n);       slip_ = Zero;
     eps_.setSize(n);        eps_ = 0;
 
@@ -90,7 +95,7 @@ void Foam::yade::grainForces::compute
         {
             continue;
         }
-        const vector w = uS[i] - grains.velocity(i);
+        const vector w = gain[i]*uS[i] - grains.velocity(i);
         wU_[i] = history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
         if (history_->active())
         {
@@ -120,6 +125,7 @@ void Foam::yade::grainForces::compute
             map.sigma()
         );
         K_[i] = K;
+        Kfluid_[i] = gain[i]*K;
         eps_[i] = eps;
         Fdrag_[i] = K*wU_[i];
         if (pressureForce_)
@@ -172,6 +178,7 @@ void Foam::yade::grainForces::compute
     if (implicitDrag_)
     {
         sumOverRanks(K_);
+        sumOverRanks(Kfluid_);
         sumOverRanks(Fdrag_);
     }
 }

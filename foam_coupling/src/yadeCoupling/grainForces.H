@@ -48,6 +48,7 @@ SourceFiles
 #include "fluidSampler.H"
 #include "kernelMap.H"
 #include "undisturbedHistory.H"
+#include "nearBedProfile.H"
 
 namespace Foam
 {
@@ -74,6 +75,10 @@ class grainForces
         vectorList Fdrag_, pressure_, buoyancy_, addedMass_;
         scalarList K_, eps_;
         vectorList slip_;
+
+        //- Per grain: the fluid's implicit drag coefficient, a K with a the
+        //  near-bed gain on the sampled velocity (nearBedProfile; K if none)
+        scalarList Kfluid_;
 
         //- Scratch per grain, kept between exchanges (no reallocation): the
         //  undisturbed slip and the history force
@@ -107,6 +112,7 @@ public:
             const fluidSampler& fluid,
             const kernelMap& map,
             const undisturbedHistory& history,
+            const nearBedProfile& nearBed,
             const scalar dt,
             const word& timeName
         );
@@ -121,6 +127,7 @@ public:
         const vectorList& buoyancy() const { return buoyancy_; }
         const vectorList& addedMass() const { return addedMass_; }
         const scalarList& K() const { return K_; }
+        const scalarList& Kfluid() const { return Kfluid_; }
         const scalarList& eps() const { return eps_; }
         const vectorList& slip() const { return slip_; }
         scalar wallTime() const { return wallTime_; }

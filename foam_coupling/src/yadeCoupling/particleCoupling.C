@@ -69,6 +69,7 @@ Foam::yade::particleCoupling::particleCoupling
     locator_(mesh),
     map_(mesh, dict_.subDict("kernel")),
     sampler_(dict_.subDict("sampling"), U, p, alpha, DUDt),
+    nearBed_(mesh, dict_.optionalSubDict("nearBed"), constants_.g),
     history_(dict_.subDict("undisturbed"), constants_.rhoF, constants_.nu),
     forces_(mesh, dict_, constants_),
     sources_(mesh, constants_.rhoF, fPart, Kimp, KUp),
@@ -154,8 +155,9 @@ bool Foam::yade::particleCoupling::exchange()
     t.map = clock.timeIncrement();
 
     sampler_.sample(grains, locator_.cellOf(), map_);
+    nearBed_.compute(grains, locator_.cellOf(), sampler_.u());
     t.sample = clock.timeIncrement();
-    forces_.compute(grains, sampler_, map_, history_, dt, time.timeName());
+    forces_.compute(grains, sampler_, map_, history_, nearBed_, dt, time.timeName());
     t.forces = t.sample + clock.timeIncrement();
     t.wall = forces_.wallTime();
     t.history = forces_.historyTime();
@@ -180,6 +182,11 @@ bool Foam::yade::particleCoupling::exchange()
     if (lastExchangeWrote_)
     {
         diagnostics_->writeParticles(grains, forces_);
+        if (nearBed_.active())
+        {
+            Info<< "Near-bed profile: " << nearBed_.nApplied() << " of "
+                << grains.size() << " grains sample the log law" << endl;
+        }
     }
     diagnostics_->reportLost(grains, locator_.nLost());
     ++nExchanges_;

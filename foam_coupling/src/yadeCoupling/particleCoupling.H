@@ -44,6 +44,7 @@ SourceFiles
 #include "particleLocator.H"
 #include "kernelMap.H"
 #include "fluidSampler.H"
+#include "nearBedProfile.H"
 #include "undisturbedHistory.H"
 #include "grainForces.H"
 #include "fluidSources.H"
@@ -72,6 +73,7 @@ class particleCoupling
         particleLocator locator_;
         kernelMap map_;
         fluidSampler sampler_;
+        nearBedProfile nearBed_;
         undisturbedHistory history_;
         grainForces forces_;
         fluidSources sources_;
