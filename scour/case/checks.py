@@ -86,6 +86,9 @@ def check(case) -> None:
         raise CaseError(f"coupling.near_bed_profile = {c.near_bed_profile!r} takes the log "
                         f"law's u* from the RANS k: it needs fluid.turbulence = 'kOmegaSST' "
                         f"(is {case.fluid.turbulence!r}), or 'none'")
+    if c.near_bed_fluctuations and c.near_bed_profile == "none":
+        raise CaseError("coupling.near_bed_fluctuations = true walks the log-law grains' "
+                        "velocity: it needs coupling.near_bed_profile = 'logLaw'")
     if c.wall_tangential != "none" and c.wall_lubrication_range <= 0:
         raise CaseError(f"coupling.wall_tangential = {c.wall_tangential!r} acts within "
                         f"coupling.wall_lubrication_range, which is 0 (off): give it a "

@@ -406,6 +406,13 @@ class Coupling(Section):
                                             "the fluid fraction crosses 0.7); 0.25 from "
                                             "HydroForceEngine's mean flow profile over the "
                                             "coarse bed at Shields 0.2")
+    near_bed_fluctuations: bool = si("", False,
+                                     doc="logLaw: add the eddies' random walk to the "
+                                         "log-law grains' velocity (Ornstein-Uhlenbeck, "
+                                         "variance 2k/3 and Lagrangian time 0.3 k/eps of "
+                                         "the reference cell; its reaction returned to "
+                                         "the fluid); seeded by scene.seed, restarted "
+                                         "from zero on a resume")
     turbulence_drag_damping: float = si("1", 0.0, lo=0.0, hi=1.0,
                                         doc="C = 1 - t_mf of a sink -C 2 (K/eps) k on the "
                                             "RANS k where grains drag on the fluid (the "

@@ -258,7 +258,7 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
                          "idleSleepFraction": repr(c.idle_sleep_fraction)},
             "diagnostics": {"checkMomentumBalance":
                             "true" if c.check_momentum_balance else "false"},
-            **({"nearBed": near_bed_settings(c)} if c.near_bed_profile != "none" else {}),
+            **({"nearBed": near_bed_settings(c, case.scene.seed)} if c.near_bed_profile != "none" else {}),
         })
 
     _write(fluid_dir / "constant/turbulenceProperties",
@@ -272,16 +272,20 @@ def write_case(case: Case, fluid_dir: Path, coupled: bool = True) -> Path:
     return fluid_dir
 
 
-def near_bed_settings(c) -> dict:
+def near_bed_settings(c, seed: int) -> dict:
     """couplingProperties' nearBed (nearBedProfile.H): the log law at a bed grain's own
     height. z0 is the rough bed's (sediment.roughness_length_m) per unit diameter; the
     surface is where the fluid fraction crosses 0.7 (a solid fraction of half a bulk
-    0.6), the reference cell the first one above it at 0.95."""
+    0.6), the reference cell the first one above it at 0.95; the eddies' walk, if
+    asked, has T_L = 0.3 k/eps (the usual Lagrangian time of RANS particle
+    dispersion) and the case's seed."""
     from scour.case import sediment
     return {"profile": c.near_bed_profile,
             "zeroPlaneOverDiameter": repr(c.near_bed_zero_plane_d50),
             "z0OverDiameter": repr(sediment.roughness_length_m(1.0)),
-            "surfaceFluidFraction": "0.7", "clearFluidFraction": "0.95", "maxGain": "20"}
+            "surfaceFluidFraction": "0.7", "clearFluidFraction": "0.95", "maxGain": "20",
+            "fluctuations": "true" if c.near_bed_fluctuations else "false",
+            "lagrangianTimeScale": "0.3", "seed": seed}
 
 
 PILE_ROLES = {"inlet": "inlet", "outlet": "outlet", "sides": "symmetry", "top": "symmetry",

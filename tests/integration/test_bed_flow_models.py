@@ -1,7 +1,7 @@
-"""The two bed models of the coupled RANS on the demo's periodic bed at Shields 0.1
+"""The bed models of the coupled RANS on the demo's periodic bed at Shields 0.1
 (2 s, about 15 s of wall time each): the drag's damping of k in the bed
-(coupling.turbulence_drag_damping) and the log law at a bed grain's own height
-(coupling.near_bed_profile). The series they give is in docs/validation-sediment.md."""
+(coupling.turbulence_drag_damping), the log law at a bed grain's own height
+(coupling.near_bed_profile) and the eddies' walk on it (coupling.near_bed_fluctuations). The series they give is in docs/validation-sediment.md."""
 import numpy as np
 
 from postproc import bedload as pb
@@ -13,6 +13,7 @@ from conftest import ROOT
 SHORT = ["run.end_time_s=2.0", "scene.spinup_time_s=0.5", "run.write_interval_s=0.5"]
 DAMPED = ["coupling.turbulence_drag_damping=1"]
 PROFILE = ['coupling.near_bed_profile="logLaw"']
+WALK = ["coupling.near_bed_fluctuations=true"]
 
 
 def _point(run_case, tmp_path, name, extra):
@@ -49,7 +50,9 @@ def test_drag_damps_k_in_the_bed_and_the_bed_is_less_rough(run_case, tmp_path):
 
 
 def test_near_bed_profile_acts_on_the_top_grains_and_keeps_the_balance(run_case, tmp_path):
-    d, m = _point(run_case, tmp_path, "profile", DAMPED + PROFILE)
+    # with the eddies' walk, so that both of its terms are in the balance: the gain on
+    # the sampled flow (implicit) and the walk velocity (explicit)
+    d, m = _point(run_case, tmp_path, "profile", DAMPED + PROFILE + WALK)
     log = "".join(p.read_text() for p in sorted(d.glob("log.scourFoam*")))
     counts = [int(line.split()[2]) for line in log.splitlines()
               if line.startswith("Near-bed profile:") and "sample the log law" in line]
@@ -59,3 +62,5 @@ def test_near_bed_profile_acts_on_the_top_grains_and_keeps_the_balance(run_case,
     bal = readers.read_balance(d)
     assert np.abs(bal[:, -1]).max() < 1e-8
     assert np.isfinite(m["q_star"])
+    log = "".join(p.read_text() for p in sorted(d.glob("log.scourFoam*")))
+    assert "with the eddies' random walk" in log

@@ -126,6 +126,9 @@ def test_turbulence_drag_damping_needs_the_implicit_drag_and_a_k():
         load('coupling.near_bed_profile="logLaw"', 'fluid.turbulence="laminar"',
              name=ROOT / "cases" / "bedload-coarse")
     assert "coupling.near_bed_profile = 'logLaw'" in str(e.value) and "'laminar'" in str(e.value)
+    with pytest.raises(case_mod.CaseError, match="near_bed_fluctuations = true .* needs "
+                                                 "coupling.near_bed_profile = 'logLaw'"):
+        load("coupling.near_bed_fluctuations=true", name=ROOT / "cases" / "bedload-coarse")
 
 
 @pytest.mark.parametrize("override, words", [

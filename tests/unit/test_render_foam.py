@@ -124,3 +124,10 @@ def test_near_bed_profile_reaches_the_solver_only_when_asked(tmp_path):
     assert nb["profile"] == "logLaw" and float(nb["zeroPlaneOverDiameter"]) == 0.5
     # the rough bed's z0 = k_s/30 with k_s = 2.5 d50, per unit diameter
     assert abs(float(nb["z0OverDiameter"]) - 2.5 / 30) < 1e-15
+    assert nb["fluctuations"] is False or str(nb["fluctuations"]) == "false"
+    c = case_mod.load(ROOT / "cases" / "bedload-coarse",
+                      ['coupling.near_bed_profile="logLaw"', "coupling.near_bed_fluctuations=true",
+                       "scene.seed=7"])
+    render_foam.write_case(c, tmp_path / "walk")
+    nb = ParsedParameterFile(str(tmp_path / "walk" / "constant" / "couplingProperties"))["nearBed"]
+    assert str(nb["fluctuations"]).lower() in ("true", "yes", "on") and int(nb["seed"]) == 7

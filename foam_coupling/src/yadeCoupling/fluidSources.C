@@ -48,11 +48,14 @@ void Foam::yade::fluidSources::spread
     const vectorList& Fdrag = forces.drag();
     const scalarList& K = forces.K();
     const scalarList& Kf = forces.Kfluid();
+    const vectorList& uPrime = forces.fluctuation();
     const List<DynamicList<label>>& cells = map.cells();
     const List<DynamicList<scalar>>& weights = map.weights();
     forAll(cells, i)
     {
-        const vector v = grains.velocity(i);
+        // the grain's velocity less the eddies' walk it samples (0 if none):
+        // the drag K (a u_s + u' - v) returns -(a K U_c) + K (v - u')
+        const vector v = grains.velocity(i) - uPrime[i];
         const vector Fexp = implicit ? coupled[i] - Fdrag[i] : coupled[i];
         forAll(cells[i], k)
         {

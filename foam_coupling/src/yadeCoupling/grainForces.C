@@ -66,6 +66,8 @@ void Foam::yade::grainForces::compute
     // the flow at a bed grain's height below the resolved cells: a gain on
     // its sampled velocity (1 without a near-bed profile)
     const scalarList& gain = nearBed.gain();
+    const vectorList& uPrime = nearBed.fluctuation();
+    uPrime_ = uPrime;
 
     force_.setSize(n);      force_ = Zero;
     torque_.setSize(n);     torque_ = Zero;
@@ -95,7 +97,7 @@ void Foam::yade::grainForces::compute
         {
             continue;
         }
-        const vector w = gain[i]*uS[i] - grains.velocity(i);
+        const vector w = gain[i]*uS[i] + uPrime[i] - grains.velocity(i);
         wU_[i] = history.undisturbedSlip(i, w, grains.position(i), map.sigma(), dt);
         if (history_->active())
         {

@@ -80,6 +80,10 @@ class grainForces
         //  near-bed gain on the sampled velocity (nearBedProfile; K if none)
         scalarList Kfluid_;
 
+        //- Per grain on every rank: the eddies' walk velocity it samples
+        //  (nearBedProfile fluctuations; 0 if none)
+        vectorList uPrime_;
+
         //- Scratch per grain, kept between exchanges (no reallocation): the
         //  undisturbed slip and the history force
         vectorList wU_, Fhist_;
@@ -128,6 +132,7 @@ public:
         const vectorList& addedMass() const { return addedMass_; }
         const scalarList& K() const { return K_; }
         const scalarList& Kfluid() const { return Kfluid_; }
+        const vectorList& fluctuation() const { return uPrime_; }
         const scalarList& eps() const { return eps_; }
         const vectorList& slip() const { return slip_; }
         scalar wallTime() const { return wallTime_; }

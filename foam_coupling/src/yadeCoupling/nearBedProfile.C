@@ -18,6 +18,9 @@ namespace
     // Cells walked up or down a column at most: a few cell heights of bed
     // surface search, so that a saltating grain far above it gets none
     const Foam::label maxWalk = 8;
+
+    // beta* of the k-omega SST: eps = beta* k omega
+    const Foam::scalar betaStar = 0.09;
 }
 
 
@@ -41,6 +44,9 @@ Foam::yade::nearBedProfile::nearBedProfile
     surfaceAlpha_(0),
     clearAlpha_(0),
     maxGain_(1),
+    fluctuations_(false),
+    timeScale_(0.3),
+    rng_(1),
     up_(-g/max(mag(g), VSMALL)),
     nApplied_(0)
 {
@@ -53,6 +59,13 @@ Foam::yade::nearBedProfile::nearBedProfile
     surfaceAlpha_ = boundedEntry(dict, "surfaceFluidFraction", 0, 1, true, true);
     clearAlpha_ = boundedEntry(dict, "clearFluidFraction", surfaceAlpha_, 1, true, false);
     maxGain_ = boundedEntry(dict, "maxGain", 1, 1000, false, false);
+    fluctuations_ = dict.getOrDefault<bool>("fluctuations", false);
+    if (fluctuations_)
+    {
+        timeScale_ = boundedEntry(dict, "lagrangianTimeScale", 0, 10, true, false);
+        // one stream per rank, the same on every run of the same case
+        rng_ = Random(dict.getOrDefault<label>("seed", 1) + 7919*Pstream::myProcNo());
+    }
     if (mag(g) < VSMALL)
     {
         FatalErrorInFunction
@@ -62,7 +75,12 @@ Foam::yade::nearBedProfile::nearBedProfile
     buildColumns();
     Info<< "Near-bed profile: log law below the first clear cell (z_d = z_b - "
         << zeroPlane_ << " d, z0 = " << z0_ << " d, surface at eps "
-        << surfaceAlpha_ << ", gain <= " << maxGain_ << ")" << endl;
+        << surfaceAlpha_ << ", gain <= " << maxGain_ << ")";
+    if (fluctuations_)
+    {
+        Info<< ", with the eddies' random walk (T_L = " << timeScale_ << " k/eps)";
+    }
+    Info<< endl;
 }
 
 
@@ -100,9 +118,11 @@ Foam::scalar Foam::yade::nearBedProfile::gainOf
     const vector& uS,
     const volScalarField& alpha,
     const volScalarField& k,
-    const volVectorField& U
+    const volVectorField& U,
+    label& ref
 ) const
 {
+    ref = -1;
     const vectorField& C = mesh_.C();
 
     // The bed surface: the cells lo (fluid fraction <= surface value) and
@@ -149,6 +169,7 @@ Foam::scalar Foam::yade::nearBedProfile::gainOf
     const scalar z0 = z0_*d;
     const scalar magUr = mag(U[r]);
     if (above <= z0 || z >= (C[r] & up_) || magUr < VSMALL) return 1;
+    ref = r;
 
     const vector e = U[r]/magUr;
     const scalar uLog = CmuQuarter*sqrt(max(k[r], scalar(0)))/kappa*log(above/z0);
@@ -165,33 +186,67 @@ void Foam::yade::nearBedProfile::compute
 (
     const yadeExchange& grains,
     const labelList& cellOf,
-    const vectorList& uS
+    const vectorList& uS,
+    const scalar dt
 )
 {
     const label n = grains.size();
     gain_.setSize(n);
+    fluctuation_.setSize(n);
+    fluctuation_ = Zero;
     if (!active_)
     {
         gain_ = 1;
         return;
+    }
+    if (state_.size() != n)
+    {
+        // a changed grain list: the walks start afresh
+        state_.setSize(n);
+        state_ = Zero;
     }
     gain_ = 0;
     label applied = 0;
     const volScalarField& alpha = mesh_.lookupObject<volScalarField>("alpha");
     const volScalarField& k = mesh_.lookupObject<volScalarField>("k");
     const volVectorField& U = mesh_.lookupObject<volVectorField>("U");
+    const volScalarField* omega =
+        fluctuations_ ? &mesh_.lookupObject<volScalarField>("omega") : nullptr;
     for (label i = 0; i < n; ++i)
     {
         if (cellOf[i] < 0) continue;
+        label r = -1;
         gain_[i] = gainOf
         (
             cellOf[i], grains.position(i), 2*grains.radius(i), uS[i],
-            alpha, k, U
+            alpha, k, U, r
         );
         if (gain_[i] > 1) ++applied;
+        if (!omega || r < 0)
+        {
+            state_[i] = Zero;
+            continue;
+        }
+        // Ornstein-Uhlenbeck walk of the eddies the grain sees: variance
+        // 2k/3 per component of the reference cell's k, Lagrangian time
+        // T_L = timeScale k/eps with eps = beta* k omega
+        const scalar sigma = sqrt(2*max(k[r], scalar(0))/3);
+        const scalar TL = timeScale_/(betaStar*max((*omega)[r], VSMALL));
+        const scalar f = exp(-dt/TL);
+        const scalar g = sigma*sqrt(max(1 - f*f, scalar(0)));
+        vector& w = state_[i];
+        for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+        {
+            w[cmpt] = f*w[cmpt] + g*rng_.GaussNormal<scalar>();
+        }
+        fluctuation_[i] = w;
     }
     // the owner's value on every rank (the others hold 0)
     sumOverRanks(gain_);
+    if (fluctuations_)
+    {
+        sumOverRanks(fluctuation_);
+    }
     nApplied_ = returnReduce(applied, sumOp<label>());
 }
 

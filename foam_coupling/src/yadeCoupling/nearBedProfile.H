@@ -40,6 +40,13 @@ Description
         surfaceFluidFraction   0.7
         clearFluidFraction     0.95
         maxGain                20
+        fluctuations           false   // an Ornstein-Uhlenbeck walk u' on the
+        lagrangianTimeScale    0.3     // log-law grains: sigma^2 = 2k/3 of the
+        seed                   1       // reference cell, T_L = 0.3 k/eps
+
+    With fluctuations the drag is K (a u_s + u' - v) and the fluid's explicit
+    part K (v - u'): the balance stays exact. The walk is not checkpointed: a
+    resumed run starts it again from zero.
 
 SourceFiles
     nearBedProfile.C
@@ -52,6 +59,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "yadeExchange.H"
+#include "Random.H"
 
 namespace Foam
 {
@@ -65,6 +73,17 @@ class nearBedProfile
         const fvMesh& mesh_;
         bool active_;
         scalar zeroPlane_, z0_, surfaceAlpha_, clearAlpha_, maxGain_;
+
+        //- The eddies' random walk on the log-law grains' velocity
+        bool fluctuations_;
+        scalar timeScale_;
+        Random rng_;
+
+        //- Per grain: the walk's velocity, kept between exchanges
+        vectorList state_;
+
+        //- Per grain on every rank: this exchange's walk velocity (0 if none)
+        vectorList fluctuation_;
 
         //- Against gravity
         vector up_;
@@ -92,7 +111,8 @@ class nearBedProfile
             const vector& uS,
             const volScalarField& alpha,
             const volScalarField& k,
-            const volVectorField& U
+            const volVectorField& U,
+            label& ref
         ) const;
 
 
@@ -112,11 +132,15 @@ public:
         (
             const yadeExchange& grains,
             const labelList& cellOf,
-            const vectorList& uS
+            const vectorList& uS,
+            const scalar dt
         );
 
         //- Gain per grain on every rank (1 where not applied)
         const scalarList& gain() const { return gain_; }
+
+        //- Walk velocity per grain on every rank (0 where not applied)
+        const vectorList& fluctuation() const { return fluctuation_; }
 
         label nApplied() const { return nApplied_; }
 };

@@ -155,7 +155,7 @@ bool Foam::yade::particleCoupling::exchange()
     t.map = clock.timeIncrement();
 
     sampler_.sample(grains, locator_.cellOf(), map_);
-    nearBed_.compute(grains, locator_.cellOf(), sampler_.u());
+    nearBed_.compute(grains, locator_.cellOf(), sampler_.u(), dt);
     t.sample = clock.timeIncrement();
     forces_.compute(grains, sampler_, map_, history_, nearBed_, dt, time.timeName());
     t.forces = t.sample + clock.timeIncrement();
