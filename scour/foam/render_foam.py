@@ -280,7 +280,7 @@ def near_bed_settings(c, seed: int) -> dict:
     asked, has T_L = 0.3 k/eps (the usual Lagrangian time of RANS particle
     dispersion) and the case's seed."""
     from scour.case import sediment
-    return {"profile": c.near_bed_profile,
+    return {"profile": c.near_bed_profile, "kappa": repr(sediment.KAPPA),
             "zeroPlaneOverDiameter": repr(c.near_bed_zero_plane_d50),
             "z0OverDiameter": repr(sediment.roughness_length_m(1.0)),
             "surfaceFluidFraction": "0.7", "clearFluidFraction": "0.95", "maxGain": "20",

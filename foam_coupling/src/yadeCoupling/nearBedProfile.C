@@ -10,17 +10,13 @@
 
 namespace
 {
-    // The log law's constants: von Karman's, and C_mu of the k-omega SST
-    // (u*^2 = sqrt(C_mu) k in a log layer)
-    const Foam::scalar kappa = 0.41;
-    const Foam::scalar CmuQuarter = 0.5477225575051661;   // 0.09^(1/4)
+    // beta* = C_mu of the k-omega SST: eps = beta* k omega, and
+    // u*^2 = sqrt(C_mu) k in a log layer
+    const Foam::scalar betaStar = 0.09;
 
     // Cells walked up or down a column at most: a few cell heights of bed
     // surface search, so that a saltating grain far above it gets none
     const Foam::label maxWalk = 8;
-
-    // beta* of the k-omega SST: eps = beta* k omega
-    const Foam::scalar betaStar = 0.09;
 }
 
 
@@ -39,6 +35,7 @@ Foam::yade::nearBedProfile::nearBedProfile
         dict.found("profile")
      && selectByName(dict, "profile", {"none", "logLaw"}) == 1
     ),
+    kappa_(0),
     zeroPlane_(0),
     z0_(0),
     surfaceAlpha_(0),
@@ -54,6 +51,7 @@ Foam::yade::nearBedProfile::nearBedProfile
     {
         return;
     }
+    kappa_ = boundedEntry(dict, "kappa", 0, 1, true, true);
     zeroPlane_ = boundedEntry(dict, "zeroPlaneOverDiameter", 0, 2, false, false);
     z0_ = boundedEntry(dict, "z0OverDiameter", 0, 1, true, false);
     surfaceAlpha_ = boundedEntry(dict, "surfaceFluidFraction", 0, 1, true, true);
@@ -172,7 +170,8 @@ Foam::scalar Foam::yade::nearBedProfile::gainOf
     ref = r;
 
     const vector e = U[r]/magUr;
-    const scalar uLog = CmuQuarter*sqrt(max(k[r], scalar(0)))/kappa*log(above/z0);
+    const scalar uStar = pow(betaStar, 0.25)*sqrt(max(k[r], scalar(0)));
+    const scalar uLog = uStar/kappa_*log(above/z0);
     const scalar uAlong = uS & e;
     if (uLog <= uAlong) return 1;
     // a slow or reversed pore flow takes the cap

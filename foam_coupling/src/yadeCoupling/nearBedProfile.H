@@ -35,6 +35,7 @@ Description
 
     Settings: the sub-dictionary nearBed of couplingProperties
         profile                none | logLaw
+        kappa                  0.41
         zeroPlaneOverDiameter  0.25
         z0OverDiameter         0.0833
         surfaceFluidFraction   0.7
@@ -72,6 +73,8 @@ class nearBedProfile
 
         const fvMesh& mesh_;
         bool active_;
+        //- von Karman's constant (the case's, sediment.KAPPA)
+        scalar kappa_;
         scalar zeroPlane_, z0_, surfaceAlpha_, clearAlpha_, maxGain_;
 
         //- The eddies' random walk on the log-law grains' velocity
