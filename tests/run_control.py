@@ -3,6 +3,7 @@ sys.path, as for conftest): the restart, soak and disk-full tests share these.""
 import contextlib
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -64,6 +65,18 @@ def job_processes(run_dir):
         if state != "Z" and (str(run_dir) in cmd or mark in environ):
             out[int(pid)] = (state, cmd)
     return out
+
+
+def job_process(run_dir, pattern):
+    """The one live process of the job in run_dir whose command line matches the regex
+    pattern. Never a machine-wide pgrep -f: on a shared machine its first match can be
+    another suite's coupled run (that is how test_exchange_modes once failed, killed
+    by test_side_dies of a suite beside it: tests/unit/test_process_hygiene.py)."""
+    rx = re.compile(pattern)
+    found = [pid for pid, (_, cmd) in job_processes(run_dir).items() if rx.search(cmd)]
+    if len(found) != 1:
+        pytest.fail(f"{len(found)} processes of the job in {run_dir} match {pattern}")
+    return found[0]
 
 
 def live_processes_of(run_dir):

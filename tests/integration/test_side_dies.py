@@ -1,6 +1,5 @@
 """Killing either side mid-run ends the other, non-zero, within 30 s, with a
 message that says what happened."""
-import re
 import subprocess
 import sys
 import time
@@ -8,6 +7,7 @@ import time
 import pytest
 
 from conftest import ROOT
+from run_control import job_process, job_processes
 
 
 def _start(tmp_path):
@@ -25,33 +25,9 @@ def _start(tmp_path):
     pytest.fail("the coupled run did not start")
 
 
-def _descendants(pid):
-    out, todo = [], [pid]
-    while todo:
-        r = subprocess.run(["pgrep", "-P", str(todo.pop())], capture_output=True, text=True)
-        kids = [int(x) for x in r.stdout.split()]
-        out += kids
-        todo += kids
-    return out
-
-
-def _pid(pattern, root):
-    """The process of this test's own job matching pattern. A machine-wide
-    pgrep -f would also find other users' coupled runs on a shared machine."""
-    rx = re.compile(pattern)
-    for pid in _descendants(root):
-        try:
-            cmd = open(f"/proc/{pid}/cmdline").read().replace("\0", " ").strip()
-        except OSError:
-            continue
-        if rx.search(cmd):
-            return pid
-    pytest.fail(f"no process of this job matches {pattern}")
-
-
-def _kill_job(root):
-    """Stop what is left of this test's job (its mpiexec runs in a session of its own)."""
-    for pid in reversed(_descendants(root)):
+def _kill_job(out):
+    """Stop what is left of this test's job (a failed test must not leave it running)."""
+    for pid in job_processes(out):
         subprocess.run(["kill", "-9", str(pid)], capture_output=True)
 
 
@@ -61,15 +37,15 @@ def _kill_job(root):
 ])
 def test_killing_one_side_ends_the_other(built, tmp_path, victim, pattern, who):
     p, out = _start(tmp_path)
-    subprocess.run(["kill", "-9", str(_pid(pattern, p.pid))])
+    subprocess.run(["kill", "-9", str(job_process(out, pattern))])
     t0 = time.time()
     try:
         _, err = p.communicate(timeout=30)
     except subprocess.TimeoutExpired:
-        _kill_job(p.pid)
+        _kill_job(out)
         p.kill()
         pytest.fail(f"killing the {victim} did not end the job within 30 s")
     print(f"ended {time.time() - t0:.1f} s after the kill: {err.strip()}")
     assert p.returncode != 0
     assert who in err
-    assert not subprocess.run(["pgrep", "-f", str(out)], capture_output=True).stdout
+    assert not job_processes(out)

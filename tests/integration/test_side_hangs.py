@@ -3,7 +3,6 @@ the stall timeout: `scour run` exits 1 with a message that names the stopped sid
 and no process of the job is left, the stopped one included (scour/launch/run.py,
 scour/launch/processes.py)."""
 import os
-import re
 import signal
 import subprocess
 import sys
@@ -12,7 +11,7 @@ import time
 import pytest
 
 from conftest import ROOT
-from run_control import job_processes
+from run_control import job_process, job_processes
 
 STALL_S = 5          # the least run.stall_timeout_s allows (scour/case/sections.py)
 HANG_GUARD_S = 120   # only keeps a broken watchdog from hanging the test
@@ -33,14 +32,6 @@ def _start(out):
     pytest.fail("the coupled run did not start exchanging: " + p.communicate()[1][-2000:])
 
 
-def _pid(run_dir, pattern):
-    rx = re.compile(pattern)
-    found = [pid for pid, (_, cmd) in job_processes(run_dir).items() if rx.search(cmd)]
-    if len(found) != 1:
-        pytest.fail(f"{len(found)} processes of this job match {pattern}")
-    return found[0]
-
-
 @pytest.mark.parametrize("victim, pattern, side", [
     ("yade", r"^/usr/bin/python3 -u \S*run_coupled.py", "YADE (world rank 0, PID {pid})"),
     ("solver", r"^/\S*build/bin/scourFoam -case \S*/run/fluid",
@@ -49,7 +40,7 @@ def _pid(run_dir, pattern):
 def test_a_stopped_side_is_named_and_the_job_ends(built, tmp_path, victim, pattern, side):
     out = tmp_path / "run"
     p = _start(out)
-    pid = _pid(out, pattern)
+    pid = job_process(out, pattern)
     os.kill(pid, signal.SIGSTOP)
     try:
         _, err = p.communicate(timeout=HANG_GUARD_S)
