@@ -43,6 +43,9 @@ the bed. Copies of a periodic packing join as the packing continues across its
 cell faces: the seams are invisible (docs/sand-bed.md has the measured strips).
 Grains of the copies that stick out of the bed (x0, x1, y = 0, W) or overlap the
 pile circle are dropped.
+With scene.bed_cut_settle_d50 > 0 the grains that near a cut face then settle
+against it (settle_cut_faces): the drop leaves a void up to a grain wide there. The
+bed as assembled keeps its own cache entry, so another band reuses its deposition.
 
 The deposited bed depends only on the parameters in ``bed_parameters`` (their
 hash is ``bed_key``); ``load_or_deposit`` reuses <cache_dir>/bed-<key>.csv.
@@ -59,6 +62,7 @@ nothing.
 Wall time: the deposition is a few thousand DEM steps of the whole cloud
 (docs/sand-bed.md has the measurements).
 """
+import contextlib
 import hashlib
 import json
 import math
@@ -107,6 +111,10 @@ MOVING_MASK = 4
 # looser wall-flat plane at every seam; they are not reused).
 TILING = "periodic"
 FLOOR_FACETS_PER_SIDE = 3   # periodic floor: facets a third of the cell (< half: collider)
+# scene.bed_cut_settle_d50 settles the grains near a tiled bed's cut faces held by a
+# fixed shell this thick behind them (d50): about two grain layers of the bulk, so that
+# no settling grain leans on a void where the scene ends
+CUT_SHELL_D50 = 3.0
 
 
 class BedError(RuntimeError):
@@ -184,7 +192,13 @@ def bed_parameters(case):
         "bed_x_range_m": [x0, x1], "width_m": _width(case),
         "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
     } | ({"bed_tile_m": _tile(case), "bed_tiling": TILING}     # untiled keys unchanged
-         if _tile(case) else {})
+         if _tile(case) else {}) | (
+        {"bed_cut_settle_d50": _cut_settle_d50(case)} if _cut_settle_d50(case) else {})
+
+
+def _cut_settle_d50(case):
+    """scene.bed_cut_settle_d50 of a tiled bed (0: its cut faces are left as cut)."""
+    return float(case["scene"].get("bed_cut_settle_d50", 0.0)) if _tile(case) else 0.0
 
 
 def _tile(case):
@@ -298,6 +312,38 @@ def add_channel_walls(case, mat):
 _deposit_scene = None
 
 
+@contextlib.contextmanager
+def _preparation_scene():
+    """A YADE scene of its own, reset on entry and exit; the caller's scene and O.dt
+    are restored after it (a bed is prepared beside the run, never in its scene)."""
+    global _deposit_scene
+    caller, caller_dt = O.thisScene, O.dt
+    if _deposit_scene is None:
+        _deposit_scene = O.addScene()
+    O.switchToScene(_deposit_scene)
+    try:
+        O.resetThisScene()
+        yield
+    finally:
+        O.resetThisScene()
+        O.switchToScene(caller)
+        O.dt = caller_dt
+
+
+def _grain_material(gr):
+    """The case's grains (the [grains] table) as a ViscElMat of the current scene; id."""
+    return O.materials.append(ViscElMat(
+        density=float(gr["rho_kg_m3"]), tc=float(gr["contact_time_s"]),
+        en=float(gr["restitution"]), et=float(gr["restitution"]),
+        frictionAngle=math.atan(float(gr["friction"])), label="bed_grains"))
+
+
+def _submerged_factor(case):
+    """(rho_p - rho_f) / rho_p: the share of the weight the bed's contacts carry in water."""
+    rho_p = float(case["grains"]["rho_kg_m3"])
+    return (rho_p - float(case["fluid"]["rho_kg_m3"])) / rho_p
+
+
 def _collider():
     return InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb(), Bo1_Facet_Aabb()])
 
@@ -408,7 +454,6 @@ def _deposit(case, with_pile=True, periodic=False):
     """deposit() plus statistics; with_pile=False deposits a tile (no pile facets);
     periodic=True (a tile only) deposits it in a cell periodic in x and y, and the
     grains' positions are wrapped into [0, Lx) x [0, Ly)."""
-    global _deposit_scene
     if periodic and (with_pile or _bed(case)[1] != 0.0):
         raise ValueError("a periodic deposition is a tile from x = 0, without the pile")
     if with_pile:
@@ -434,16 +479,8 @@ def _deposit(case, with_pile=True, periodic=False):
     z_cloud = n_cloud * v_grain / (CLOUD_PACKING * area_box)
     Rp = _pile_polygon(case)[1] if with_pile else -math.inf
 
-    caller, caller_dt = O.thisScene, O.dt
-    if _deposit_scene is None:
-        _deposit_scene = O.addScene()
-    O.switchToScene(_deposit_scene)
-    try:
-        O.resetThisScene()
-        mat = O.materials.append(ViscElMat(
-            density=float(gr["rho_kg_m3"]), tc=float(gr["contact_time_s"]),
-            en=float(gr["restitution"]), et=float(gr["restitution"]),
-            frictionAngle=math.atan(float(gr["friction"])), label="bed_grains"))
+    with _preparation_scene():
+        mat = _grain_material(gr)
         cloud, z_cloud = _cloud(case, n_cloud, 0.0, z_cloud, periodic)
         if periodic:
             # high enough that the falling cloud never meets its image below the floor
@@ -468,7 +505,7 @@ def _deposit(case, with_pile=True, periodic=False):
         st1 = _settle(ids, t_fall, 20 * t_fall + 1.0, v_scale, "deposition")
         # In the run the contacts carry the submerged weight only: relax the soft
         # contacts' overlaps to it here, not after the release
-        sub = (float(gr["rho_kg_m3"]) - float(case["fluid"]["rho_kg_m3"])) / float(gr["rho_kg_m3"])
+        sub = _submerged_factor(case)
         O.engines[-1].gravity = tuple(sub * v for v in gravity)
         v_sub = math.sqrt(sub) * v_scale
         t_sub = t_fall / math.sqrt(sub)
@@ -508,10 +545,6 @@ def _deposit(case, with_pile=True, periodic=False):
             p = wrapped(b)
             grains.append((p[0], p[1], p[2], O.bodies[b].shape.radius))
         steps, sim_t = O.iter, O.time
-    finally:
-        O.resetThisScene()
-        O.switchToScene(caller)
-        O.dt = caller_dt
     vol = sum(4.0 / 3.0 * math.pi * r ** 3 for *_, r in grains)
     a, b = d50, T - d50       # bulk: away from the floor and the trimmed top
     vol_bulk = sum(_slice_volume(z, r, a, b) for _, _, z, r in grains)
@@ -547,6 +580,69 @@ def repeat_tile(one, tile, x0, x1, W, pile=None, periodic=True):
                     continue
                 grains.append((x, y, z, r))
     return grains
+
+
+def _cut_face_gap(x, y, r, x0, x1, W, pile):
+    """The gap (m) between a grain's surface and the nearest face the tiling cut: the
+    side walls y = 0 and W, the bed's ends x0 and x1, and the pile circle (x, y, R)."""
+    gap = min(y, W - y, x - x0, x1 - x)
+    if pile:
+        gap = min(gap, math.hypot(x - pile[0], y - pile[1]) - pile[2])
+    return gap - r
+
+
+def settle_cut_faces(case, grains, band_d50, pile):
+    """(grains, stats): the assembled tiled bed with its grains within band_d50 * d50
+    of a cut face (_cut_face_gap) settled against it under the submerged weight.
+
+    The copies' grains that stuck out of a cut face were dropped, which leaves a void
+    up to a grain wide along it; released, the full model's bed slumped into it
+    (scour-paper-medium: -115 um within 0.5 mm of a side wall in 0.03 s, docs/scour.md).
+    Only those grains move, in a scene of their own with the walls, the bed's ends and
+    the pile as in a deposition; the CUT_SHELL_D50 of grains behind them are fixed, and
+    the rest of the bed is not in that scene (its packing is already settled)."""
+    T, x0, x1 = _bed(case)
+    W = _width(case)
+    d50 = float(case["grains"]["diameter_m"])
+    band, shell = band_d50 * d50, (band_d50 + CUT_SHELL_D50) * d50
+    gaps = [_cut_face_gap(x, y, r, x0, x1, W, pile) for x, y, _, r in grains]
+    moving = [k for k, gap in enumerate(gaps) if gap < band]
+    fixed = [k for k, gap in enumerate(gaps) if band <= gap < shell]
+    wall0 = time.time()
+    gravity = tuple(float(v) for v in case["run"]["gravity_m_s2"])
+    sub = _submerged_factor(case)
+    gmag = math.sqrt(sum(v * v for v in gravity))
+    out = list(grains)
+    with _preparation_scene():
+        mat = _grain_material(case["grains"])
+        _walls(case, mat, outlet=True)
+        _pile_facets(case, mat, T + 2 * d50)
+        ids = []
+        for k in moving:
+            ids.append(O.bodies.append(sphere(grains[k][:3], grains[k][3], material=mat)))
+        for k in fixed:
+            b = sphere(grains[k][:3], grains[k][3], material=mat)
+            b.dynamic = False
+            O.bodies.append(b)
+        O.engines = _engines(tuple(sub * v for v in gravity))
+        O.dt = critical_step(case)
+        # no sooner than a grain's fall by one d50 under the damped submerged weight
+        t_d50 = math.sqrt(2 * d50 / ((1 - DAMPING) * sub * gmag))
+        st = _settle(ids, 2 * t_d50, 0.5 + 20 * t_d50, math.sqrt(sub * gmag * d50),
+                     "settling the tiled bed's cut faces")
+        moved = []
+        for k, b in zip(moving, ids):
+            p = O.bodies[b].state.pos
+            moved.append(math.dist(p, grains[k][:3]))
+            out[k] = (p[0], p[1], p[2], grains[k][3])
+    moved.sort()
+    st.update(band_d50=band_d50, shell_d50=CUT_SHELL_D50, moving=len(moving), fixed=len(fixed),
+              moved_median_m=moved[len(moved) // 2] if moved else 0.0,
+              moved_max_m=moved[-1] if moved else 0.0, wall_s=time.time() - wall0)
+    log(f"cut faces: {len(moving)} grains within {band_d50:g} d50 settled ({len(fixed)} "
+        f"fixed behind them) in {st['wall_s']:.1f} s, moved median "
+        f"{st['moved_median_m'] / d50:.3f} d50, max {st['moved_max_m'] / d50:.2f} d50")
+    return out, st
 
 
 def _tile_case(case, tile):
@@ -598,7 +694,24 @@ def deposit(case):
     return _deposit_any(case)[0]
 
 
+def _uncut_case(case):
+    """The case with scene.bed_cut_settle_d50 = 0: the same bed as assembled."""
+    sub = json.loads(json.dumps(case))
+    sub["scene"]["bed_cut_settle_d50"] = 0.0
+    return sub
+
+
+def _cut_settled(case, grains, stats):
+    """(grains, stats) of the assembled bed grains with its cut faces settled."""
+    pile = (*pile_axis(case), 0.5 * float(case["pile"]["diameter_m"]))
+    grains, cut = settle_cut_faces(case, grains, _cut_settle_d50(case), pile)
+    return grains, dict(stats, cut_settle=cut,
+                        deposit_wall_s=stats["deposit_wall_s"] + cut["wall_s"])
+
+
 def _deposit_any(case):
+    if _cut_settle_d50(case):
+        return _cut_settled(case, *_deposit_any(_uncut_case(case)))
     if _periodic(case):
         check(case)
         return _deposit(_periodic_case(case), with_pile=False, periodic=True)
@@ -746,7 +859,13 @@ def load_or_deposit(case, cache_dir):
             info.update(cache="hit", grains=len(grains), deposit_wall_s=0.0,
                         wall_s=time.time() - t0)
             return grains, info
-    grains, stats = _deposit_any(case)
+    if _cut_settle_d50(case):
+        # the bed as assembled keeps its own cache entry: another band reuses it
+        uncut, uncut_info = load_or_deposit(_uncut_case(case), cache_dir)
+        grains, stats = _cut_settled(case, uncut, {
+            "uncut_bed_key": uncut_info["key"], "deposit_wall_s": uncut_info["deposit_wall_s"]})
+    else:
+        grains, stats = _deposit_any(case)
     write_text(path, _csv_text(grains))
     write_json(os.path.join(cache_dir, f"bed-{key}.json"),
                {"key": key, "parameters": bed_parameters(case), "stats": stats})

@@ -184,6 +184,10 @@ def check_sand_bed(case) -> None:
     if len(tile) != 2 or (any(tile) and not all(t >= 10 * g.diameter_m for t in tile)):
         raise CaseError(f"scene.bed_tile_m = {tile} m: two lengths [Lx, Ly], each at least "
                         f"10 d50 = {10 * g.diameter_m:g} m, or [0, 0] for no tiling")
+    if s.bed_cut_settle_d50 > 0 and not any(tile):
+        raise CaseError(f"scene.bed_cut_settle_d50 = {s.bed_cut_settle_d50:g} settles a tiled "
+                        f"bed's cut faces, and scene.bed_tile_m = {tile} m tiles nothing (a "
+                        f"bed deposited whole rests against its walls): set bed_tile_m or 0")
 
 
 def _check_bed_layers(case) -> None:

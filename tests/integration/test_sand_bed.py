@@ -239,12 +239,19 @@ if os.environ.get("SAND_BED_WALL_TILES"):
     open(out["wall_tiles"], "w").write(sand_bed._csv_text(walls))
     out["wall_tiles_s"] = time.time() - t0
 
+out["cut_settle"] = info.get("stats", {}).get("cut_settle")
+if os.environ.get("SAND_BED_RESETTLE"):
+    # the settled bed's cut faces settled once more: what still moves
+    pile = (*sand_bed.pile_axis(case), 0.5 * case["pile"]["diameter_m"])
+    out["resettle"] = sand_bed.settle_cut_faces(case, grains, sand_bed._cut_settle_d50(case),
+                                                pile)[1]
+
 print("RESULT " + json.dumps(out), flush=True)
 '''
 
 
 def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False,
-          wall_tiles=False):
+          wall_tiles=False, resettle=False):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
     from scour.launch.environment import yadeimport_link as _yadeimport_link
@@ -262,6 +269,8 @@ def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False,
         env["SAND_BED_SLEEP"] = "1"
     if wall_tiles:
         env["SAND_BED_WALL_TILES"] = "1"
+    if resettle:
+        env["SAND_BED_RESETTLE"] = "1"
     r = subprocess.run([YADE_PYTHON, "-u", str(tmp_path / "driver.py")], env=env,
                        capture_output=True, text=True, timeout=timeout, cwd=tmp_path)
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("RESULT ")]
@@ -441,7 +450,7 @@ def seam_beds(tmp_path_factory):
     print(f"periodic tile + assembly {out['info']['deposit_wall_s']:.1f} s, "
           f"tile between walls + assembly {out['wall_tiles_s']:.1f} s")
     return {"periodic": sand_bed._read_csv(out["info"]["path"]),
-            "walls": sand_bed._read_csv(out["wall_tiles"])}
+            "walls": sand_bed._read_csv(out["wall_tiles"]), "cache": tmp / "cache"}
 
 
 def _seams(grains):
@@ -490,6 +499,41 @@ def test_periodic_tiles_do_not_overlap_across_seams(seam_beds):
               f"{(ov > 0).sum()} pairs in contact")
         assert ov.max() < 0.05
         assert (ov > 0).sum() > 20
+
+
+def test_cut_faces_settle_into_the_voids_and_then_rest(seam_beds, tmp_path):
+    """scene.bed_cut_settle_d50: the grains near the tiled bed's cut faces (walls, ends,
+    pile) settle against them, from the cached bed as assembled (no second deposition);
+    the grains farther in keep their places exactly; settled once, the faces rest: a
+    second settle moves their grains far less than the first did."""
+    import numpy as np
+    case = copy.deepcopy(SEAM_CASE)
+    case["scene"]["bed_cut_settle_d50"] = 3.0
+    assert sand_bed.bed_key(case) != sand_bed.bed_key(SEAM_CASE)
+    out = _yade(tmp_path, case, seam_beds["cache"], resettle=True)
+    first, again = out["cut_settle"], out["resettle"]
+    print(f"first settle: {first['moving']} grains, moved median {first['moved_median_m']:.3g}"
+          f" max {first['moved_max_m']:.3g} m in {first['wall_s']:.1f} s; again: median "
+          f"{again['moved_median_m']:.3g} max {again['moved_max_m']:.3g} m")
+    assert out["info"]["cache"] == "miss" and out["deposit_calls"] == 0
+    uncut = np.array(seam_beds["periodic"])
+    cut = np.array(sand_bed._read_csv(out["info"]["path"]))
+    assert cut.shape == uncut.shape
+    d50 = case["grains"]["diameter_m"]
+    pile = (case["pile"]["x_m"], 0.03, 0.5 * case["pile"]["diameter_m"])
+    gap = np.array([sand_bed._cut_face_gap(x, y, r, 0.0, 0.06, 0.06, pile)
+                    for x, y, _, r in uncut])
+    inner = gap >= (3.0 + sand_bed.CUT_SHELL_D50) * d50
+    assert inner.sum() > 0.2 * len(uncut)
+    assert np.array_equal(cut[inner], uncut[inner])
+    moved = np.linalg.norm(cut[:, :3] - uncut[:, :3], axis=1)
+    assert moved[gap < 3.0 * d50].max() == pytest.approx(first["moved_max_m"], rel=1e-9)
+    assert first["moving"] == int((gap < 3.0 * d50).sum())
+    # the voids close: the first settle moves its grains by a tenth of a grain (median;
+    # measured 0.15 d50), the second hardly (measured 0.002 d50; its largest move, a
+    # rattler's, is 0.4 of the first's largest, so the median is the measure)
+    assert first["moved_median_m"] > 0.05 * d50
+    assert again["moved_median_m"] < 0.1 * first["moved_median_m"]
 
 
 def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
