@@ -101,6 +101,9 @@ def resolve_study(name: str) -> Path:
             if (p / f).is_file():
                 return p / f
     known = sorted(q.name for q in STUDIES.iterdir() if q.is_dir()) if STUDIES.is_dir() else []
+    # a name with a folder or a suffix was meant as a path: no cases/studies/ guess
+    if Path(name).suffix or len(Path(name).parts) > 1:
+        raise Err(f"study file {name!r} not found; the studies under cases/studies/: {known}")
     raise Err(f"study {name!r} not found (neither a file nor cases/studies/{name}); "
               f"known: {known}")
 
