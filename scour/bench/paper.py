@@ -179,9 +179,18 @@ NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_
 # the bed's metrics (metrics.json, the whole bed within 3 D of the pile), then the same
 # change within the sleep exclusion radius (where every grain above the frozen layer
 # moves in both runs) and outside it (where the skips put the bed to sleep)
+# the width of the strips along the side walls and the bed's ends that the accuracy
+# table reports apart (about 7 d50 of the paper's sand: the slump reaches 2 mm)
+EDGE_STRIP_M = 2.0e-3
 ACCURACY_METRICS = ("max_scour_depth_m", "scour_hole_volume_m3", "max_deposition_near_pile_m",
                     "inside_max_scour_m", "inside_change_rms_m", "outside_max_scour_m",
-                    "outside_change_rms_m")
+                    "outside_change_rms_m", "near_eroded_volume_m3", "near_max_erosion_m",
+                    "near_max_deposition_m")
+# metrics.json's three (the first above) measure from the t = 0 bed's far-field level,
+# so they hold the bed's initial shape too: a bed whose cut faces were settled starts
+# with its walls' columns up to 1.3 d50 low (scene.bed_cut_settle_d50), and its seeds'
+# spread then is mostly that shape's. The near_* three measure the same region (3 D)
+# on the bed change since the skips start, which the initial shape drops out of.
 
 
 def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0) -> dict:
@@ -189,6 +198,8 @@ def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0
     the columns within radius_m of the pile axis and beyond it."""
     import numpy as np
     from postproc.bed import BedRun
+    from postproc.bed.geometry import open_fraction
+    from postproc.bed.measures import near_pile_mask
     bed = BedRun(run_dir)
     at = [n for n in bed.names if abs(bed.time_of(n) - t_from_s) < 1e-9]
     if not at:
@@ -209,6 +220,25 @@ def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0
     for name, sector in (("front", a > 135), ("side", (a >= 45) & (a <= 135)), ("back", a < 45)):
         d = np.where((r < radius_m) & sector & np.isfinite(dz), dz, np.nan)
         out[f"inside_{name}_mean_change_m"] = float(np.nanmean(d))
+    # outside the radius, the strips along the bed's cut faces (side walls and ends) apart
+    # from the rest: a tiled bed slumps into the voids its cut leaves there (docs/scour.md,
+    # "With the paper case's own 0.1 s spin-up"); a diagnostic, not in the verdict
+    lo, hi = bed.case["domain"]["min_m"], bed.case["domain"]["max_m"]
+    x0, x1 = (float(v) for v in bed.case["scene"].get("bed_x_range_m", [lo[0], hi[0]]))
+    edge = ((np.minimum(Y - float(lo[1]), float(hi[1]) - Y) < EDGE_STRIP_M)
+            | (np.minimum(X - x0, x1 - X) < EDGE_STRIP_M))
+    for name, strip in (("edge", edge), ("interior", ~edge)):
+        d = np.where((r >= radius_m) & strip & np.isfinite(dz), dz, np.nan)
+        out[f"outside_{name}_change_rms_m"] = float(np.sqrt(np.nanmean(d ** 2)))
+    # metrics.json's hole volume, deepest scour and deposition over its near region, but
+    # on the change since t_from_s (per column) instead of below the t = 0 level
+    near = near_pile_mask(g, p, bed.radius_over_D) & np.isfinite(dz)
+    d = np.where(near, dz, np.nan)
+    area = g.hx * g.hy * np.nan_to_num(open_fraction(g, p))
+    out["near_eroded_volume_m3"] = float(np.nansum(np.clip(-d, 0.0, None) * area))
+    out["near_max_erosion_m"] = float(max(0.0, -np.nanmin(d)))
+    out["near_max_deposition_m"] = float(max(0.0, np.nanmax(d)))
+    out["near_radius_over_D"] = bed.radius_over_D
     return out
 
 
@@ -258,6 +288,19 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
             "speedup": speed}
 
 
+def _skips_vs_full(a: dict, title: str, fields) -> list:
+    """title, then a line per seed: each (key, scale, format) of fields, skips vs full
+    (seeds whose rows lack a key, from a bench before it existed, are left out)."""
+    lines = [title]
+    for seed in a["seeds"]:
+        pair = {r["setting"]: r for r in a["rows"] if r["seed"] == seed}
+        if all(k in pair["full"] for k, _, _ in fields):
+            lines.append(f"  - seed {seed}: " + ", ".join(
+                f"{f * pair['skips'][k]:{fmt}} vs {f * pair['full'][k]:{fmt}}"
+                for k, f, fmt in fields))
+    return lines
+
+
 def accuracy_table(a: dict) -> str:
     lines = ["| seed | setting | grains | wall s | max scour mm | hole volume mm3 | "
              "max deposition mm | inside R: max scour / change rms mm | "
@@ -277,11 +320,17 @@ def accuracy_table(a: dict) -> str:
                      f"spread {v['seed_spread']:.3g}: "
                      f"{'within' if v['within_spread'] else 'NOT within'}")
     lines.append(f"- wall time full / skips: {', '.join(f'{s:.2f}x' for s in a['speedup'])}")
-    lines.append("- inside R, mean bed change ahead / beside / behind the pile (um), skips vs full:")
-    for seed in a["seeds"]:
-        pair = {r["setting"]: r for r in a["rows"] if r["seed"] == seed}
-        lines.append(f"  - seed {seed}: " + ", ".join(
-            f"{1e6 * pair['skips'][f'inside_{s}_mean_change_m']:+.0f} vs "
-            f"{1e6 * pair['full'][f'inside_{s}_mean_change_m']:+.0f}"
-            for s in ("front", "side", "back")))
+    lines += _skips_vs_full(
+        a, f"- within {a['rows'][0].get('near_radius_over_D', 0):g} D, on the change since "
+           f"t = {a['change_from_t_s']:g} s: eroded volume mm3 / deepest erosion / highest "
+           f"deposition um, skips vs full:",
+        [("near_eroded_volume_m3", 1e9, ".3f"), ("near_max_erosion_m", 1e6, ".0f"),
+         ("near_max_deposition_m", 1e6, ".0f")])
+    lines += _skips_vs_full(
+        a, f"- outside R, change RMS within {1e3 * EDGE_STRIP_M:g} mm of a side wall or a bed "
+           f"end / farther (um), skips vs full (a diagnostic):",
+        [(f"outside_{s}_change_rms_m", 1e6, ".1f") for s in ("edge", "interior")])
+    lines += _skips_vs_full(
+        a, "- inside R, mean bed change ahead / beside / behind the pile (um), skips vs full:",
+        [(f"inside_{s}_mean_change_m", 1e6, "+.0f") for s in ("front", "side", "back")])
     return "\n".join(lines)
