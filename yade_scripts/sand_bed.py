@@ -582,6 +582,11 @@ def repeat_tile(one, tile, x0, x1, W, pile=None, periodic=True):
     return grains
 
 
+def _pile_circle(case):
+    """(x, y, R): the pile's axis and radius, the circle the tiling cuts out."""
+    return (*pile_axis(case), 0.5 * float(case["pile"]["diameter_m"]))
+
+
 def _cut_face_gap(x, y, r, x0, x1, W, pile):
     """The gap (m) between a grain's surface and the nearest face the tiling cut: the
     side walls y = 0 and W, the bed's ends x0 and x1, and the pile circle (x, y, R)."""
@@ -667,7 +672,7 @@ def _tiled(case, tile, periodic=True):
         f"to repeat over {x1 - x0:g} x {W:g} m")
     one, stats = _deposit(_tile_case(case, tile), with_pile=False, periodic=periodic)
     t0 = time.time()
-    pile = (*pile_axis(case), 0.5 * float(case["pile"]["diameter_m"]))
+    pile = _pile_circle(case)
     grains = repeat_tile(one, tile, x0, x1, W, pile, periodic)
     t_assembly = time.time() - t0
     log(f"tile: {len(one)} grains in {stats['deposit_wall_s']:.1f} s; bed: {len(grains)} "
@@ -703,7 +708,7 @@ def _uncut_case(case):
 
 def _cut_settled(case, grains, stats):
     """(grains, stats) of the assembled bed grains with its cut faces settled."""
-    pile = (*pile_axis(case), 0.5 * float(case["pile"]["diameter_m"]))
+    pile = _pile_circle(case)
     grains, cut = settle_cut_faces(case, grains, _cut_settle_d50(case), pile)
     return grains, dict(stats, cut_settle=cut,
                         deposit_wall_s=stats["deposit_wall_s"] + cut["wall_s"])

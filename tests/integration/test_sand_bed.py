@@ -242,9 +242,8 @@ if os.environ.get("SAND_BED_WALL_TILES"):
 out["cut_settle"] = info.get("stats", {}).get("cut_settle")
 if os.environ.get("SAND_BED_RESETTLE"):
     # the settled bed's cut faces settled once more: what still moves
-    pile = (*sand_bed.pile_axis(case), 0.5 * case["pile"]["diameter_m"])
-    out["resettle"] = sand_bed.settle_cut_faces(case, grains, sand_bed._cut_settle_d50(case),
-                                                pile)[1]
+    out["resettle"] = sand_bed._cut_settled(case, grains, {"deposit_wall_s": 0.0})[1][
+        "cut_settle"]
 
 print("RESULT " + json.dumps(out), flush=True)
 '''
