@@ -115,6 +115,11 @@ FLOOR_FACETS_PER_SIDE = 3   # periodic floor: facets a third of the cell (< half
 # fixed shell this thick behind them (d50): about two grain layers of the bulk, so that
 # no settling grain leans on a void where the scene ends
 CUT_SHELL_D50 = 3.0
+# ... and it settles a bed this much thicker than scene.bed_thickness_m (d50), trimmed
+# to it after: a face's grains fall up to 0.43 d50 into the voids the cut left
+# (scour-paper-medium, docs/scour.md), so the trim still finds grains above the
+# thickness there and the bed starts flat at its faces as elsewhere
+CUT_HEADROOM_D50 = 1.0
 
 
 class BedError(RuntimeError):
@@ -193,7 +198,8 @@ def bed_parameters(case):
         "pile_diameter_m": float(p["diameter_m"]), "pile_x_m": float(p["x_m"]),
     } | ({"bed_tile_m": _tile(case), "bed_tiling": TILING}     # untiled keys unchanged
          if _tile(case) else {}) | (
-        {"bed_cut_settle_d50": _cut_settle_d50(case)} if _cut_settle_d50(case) else {})
+        {"bed_cut_settle_d50": _cut_settle_d50(case), "bed_cut_headroom_d50": CUT_HEADROOM_D50}
+        if _cut_settle_d50(case) else {})
 
 
 def _cut_settle_d50(case):
@@ -596,9 +602,10 @@ def _cut_face_gap(x, y, r, x0, x1, W, pile):
     return gap - r
 
 
-def settle_cut_faces(case, grains, band_d50, pile):
+def settle_cut_faces(case, grains, band_d50, pile, t_min_d50_falls=2.0):
     """(grains, stats): the assembled tiled bed with its grains within band_d50 * d50
-    of a cut face (_cut_face_gap) settled against it under the submerged weight.
+    of a cut face (_cut_face_gap) settled against it under the submerged weight, for
+    at least t_min_d50_falls times a grain's fall by one d50.
 
     The copies' grains that stuck out of a cut face were dropped, which leaves a void
     up to a grain wide along it; released, the full model's bed slumped into it
@@ -618,10 +625,11 @@ def settle_cut_faces(case, grains, band_d50, pile):
     sub = _submerged_factor(case)
     gmag = math.sqrt(sum(v * v for v in gravity))
     out = list(grains)
+    z_top = max((z + r for _, _, z, r in grains), default=T)
     with _preparation_scene():
         mat = _grain_material(case["grains"])
         _walls(case, mat, outlet=True)
-        _pile_facets(case, mat, T + 2 * d50)
+        _pile_facets(case, mat, max(T, z_top) + 2 * d50)
         ids = []
         for k in moving:
             ids.append(O.bodies.append(sphere(grains[k][:3], grains[k][3], material=mat)))
@@ -631,10 +639,9 @@ def settle_cut_faces(case, grains, band_d50, pile):
             O.bodies.append(b)
         O.engines = _engines(tuple(sub * v for v in gravity))
         O.dt = critical_step(case)
-        # no sooner than a grain's fall by one d50 under the damped submerged weight
         t_d50 = math.sqrt(2 * d50 / ((1 - DAMPING) * sub * gmag))
-        st = _settle(ids, 2 * t_d50, 0.5 + 20 * t_d50, math.sqrt(sub * gmag * d50),
-                     "settling the tiled bed's cut faces")
+        st = _settle(ids, t_min_d50_falls * t_d50, 0.5 + 20 * t_d50,
+                     math.sqrt(sub * gmag * d50), "settling the tiled bed's cut faces")
         moved = []
         for k, b in zip(moving, ids):
             p = O.bodies[b].state.pos
@@ -648,6 +655,11 @@ def settle_cut_faces(case, grains, band_d50, pile):
         f"fixed behind them) in {st['wall_s']:.1f} s, moved median "
         f"{st['moved_median_m'] / d50:.3f} d50, max {st['moved_max_m'] / d50:.2f} d50")
     return out, st
+
+
+def trim(grains, T):
+    """The grains whose tops are at most T: the bed cut to the thickness T."""
+    return [g for g in grains if g[2] + g[3] <= T]
 
 
 def _tile_case(case, tile):
@@ -700,18 +712,29 @@ def deposit(case):
 
 
 def _uncut_case(case):
-    """The case with scene.bed_cut_settle_d50 = 0: the same bed as assembled."""
+    """The bed the cut-face settle starts from: the case's tiled bed CUT_HEADROOM_D50
+    thicker, as assembled (scene.bed_cut_settle_d50 = 0)."""
     sub = json.loads(json.dumps(case))
+    d50 = float(case["grains"]["diameter_m"])
     sub["scene"]["bed_cut_settle_d50"] = 0.0
+    sub["scene"]["bed_thickness_m"] = _bed(case)[0] + CUT_HEADROOM_D50 * d50
     return sub
 
 
 def _cut_settled(case, grains, stats):
-    """(grains, stats) of the assembled bed grains with its cut faces settled."""
+    """(grains, stats) of the case's bed from the grains of its thicker uncut bed
+    (_uncut_case): the cut faces settled, the bed trimmed to its thickness, and the
+    faces settled again, shortly, as a deposition resettles after its trim (the trim
+    took the weight of the grains above off the ones below)."""
     pile = _pile_circle(case)
-    grains, cut = settle_cut_faces(case, grains, _cut_settle_d50(case), pile)
-    return grains, dict(stats, cut_settle=cut,
-                        deposit_wall_s=stats["deposit_wall_s"] + cut["wall_s"])
+    band = _cut_settle_d50(case)
+    settled, cut = settle_cut_faces(case, grains, band, pile)
+    trimmed = trim(settled, _bed(case)[0])
+    out, again = settle_cut_faces(case, trimmed, band, pile, t_min_d50_falls=0.25)
+    cut.update(headroom_d50=CUT_HEADROOM_D50, trimmed=len(settled) - len(trimmed),
+               after_trim=again, wall_s=cut["wall_s"] + again["wall_s"])
+    return out, dict(stats, cut_settle=cut,
+                     deposit_wall_s=stats["deposit_wall_s"] + cut["wall_s"])
 
 
 def _deposit_any(case):

@@ -244,6 +244,13 @@ if os.environ.get("SAND_BED_RESETTLE"):
     # the settled bed's cut faces settled once more: what still moves
     out["resettle"] = sand_bed._cut_settled(case, grains, {"deposit_wall_s": 0.0})[1][
         "cut_settle"]
+    # for contrast, the faces of the bed as cut at its thickness settled without headroom
+    plain = dict(case, scene=dict(case["scene"], bed_cut_settle_d50=0.0))
+    as_cut = sand_bed.load_or_deposit(plain, os.environ["SAND_BED_CACHE"])[0]
+    after = sand_bed.settle_cut_faces(case, as_cut, case["scene"]["bed_cut_settle_d50"],
+                                      sand_bed._pile_circle(case))[0]
+    out["settled_at_thickness"] = os.path.join(os.environ["SAND_BED_CACHE"], "at-T.csv")
+    open(out["settled_at_thickness"], "w").write(sand_bed._csv_text(after))
 
 print("RESULT " + json.dumps(out), flush=True)
 '''
@@ -500,11 +507,25 @@ def test_periodic_tiles_do_not_overlap_across_seams(seam_beds):
         assert (ov > 0).sum() > 20
 
 
+def _face_deficit(case, grains, pile):
+    """The bed surface's mean height in the interior (6 d50 or more from every cut
+    face) minus its mean in the cells next to a face (centre within 2 d50 of one), m."""
+    import numpy as np
+    d50 = case["grains"]["diameter_m"]
+    cells = sand_bed.surface(case, [tuple(g) for g in grains], cell_d50=2.0, clear_d50=0.0)
+    gap = np.array([sand_bed._cut_face_gap(x, y, 0.0, 0.0, 0.06, 0.06, pile)
+                    for x, y, _ in cells])
+    top = np.array([t for *_, t in cells])
+    seen = top > 0.0                        # cells wholly inside the pile hold no grain
+    return top[seen & (gap >= 6 * d50)].mean() - top[seen & (gap < 2 * d50)].mean()
+
+
 def test_cut_faces_settle_into_the_voids_and_then_rest(seam_beds, tmp_path):
     """scene.bed_cut_settle_d50: the grains near the tiled bed's cut faces (walls, ends,
-    pile) settle against them, from the cached bed as assembled (no second deposition);
-    the grains farther in keep their places exactly; settled once, the faces rest: a
-    second settle moves their grains far less than the first did."""
+    pile) settle against them, in a bed CUT_HEADROOM_D50 thicker, cut to the thickness
+    after: the faces start as high as the interior, where a settle of the bed as cut at
+    its thickness leaves them low. The grains farther in keep their places exactly;
+    settled once, the faces rest: a second settle moves their grains far less."""
     import numpy as np
     case = copy.deepcopy(SEAM_CASE)
     case["scene"]["bed_cut_settle_d50"] = 3.0
@@ -512,27 +533,43 @@ def test_cut_faces_settle_into_the_voids_and_then_rest(seam_beds, tmp_path):
     out = _yade(tmp_path, case, seam_beds["cache"], resettle=True)
     first, again = out["cut_settle"], out["resettle"]
     print(f"first settle: {first['moving']} grains, moved median {first['moved_median_m']:.3g}"
-          f" max {first['moved_max_m']:.3g} m in {first['wall_s']:.1f} s; again: median "
-          f"{again['moved_median_m']:.3g} max {again['moved_max_m']:.3g} m")
-    assert out["info"]["cache"] == "miss" and out["deposit_calls"] == 0
-    uncut = np.array(seam_beds["periodic"])
+          f" max {first['moved_max_m']:.3g} m in {first['wall_s']:.1f} s, {first['trimmed']} "
+          f"trimmed; again: median {again['moved_median_m']:.3g} max "
+          f"{again['moved_max_m']:.3g} m")
+    # one deposition: the thicker bed (the one at the thickness is the fixture's)
+    assert out["info"]["cache"] == "miss" and out["deposit_calls"] == 1
+    d50, T = case["grains"]["diameter_m"], case["scene"]["bed_thickness_m"]
+    thick_case = sand_bed._uncut_case(case)
+    assert thick_case["scene"]["bed_thickness_m"] == pytest.approx(
+        T + sand_bed.CUT_HEADROOM_D50 * d50)
+    thick = np.array(sand_bed._read_csv(
+        seam_beds["cache"] / f"bed-{sand_bed.bed_key(thick_case)}.csv"))
     cut = np.array(sand_bed._read_csv(out["info"]["path"]))
-    assert cut.shape == uncut.shape
-    d50 = case["grains"]["diameter_m"]
+    assert len(cut) == len(thick) - first["trimmed"] and first["trimmed"] > 0
+    assert (cut[:, 2] + cut[:, 3]).max() <= T
     pile = (case["pile"]["x_m"], 0.03, 0.5 * case["pile"]["diameter_m"])
     gap = np.array([sand_bed._cut_face_gap(x, y, r, 0.0, 0.06, 0.06, pile)
-                    for x, y, _, r in uncut])
-    inner = gap >= (3.0 + sand_bed.CUT_SHELL_D50) * d50
-    assert inner.sum() > 0.2 * len(uncut)
-    assert np.array_equal(cut[inner], uncut[inner])
-    moved = np.linalg.norm(cut[:, :3] - uncut[:, :3], axis=1)
-    assert moved[gap < 3.0 * d50].max() == pytest.approx(first["moved_max_m"], rel=1e-9)
+                    for x, y, _, r in thick])
+    shell = (3.0 + sand_bed.CUT_SHELL_D50) * d50
+    inner = (gap >= shell) & (thick[:, 2] + thick[:, 3] <= T)
+    assert inner.sum() > 0.2 * len(thick)
+    cut_gap = np.array([sand_bed._cut_face_gap(x, y, r, 0.0, 0.06, 0.06, pile)
+                        for x, y, _, r in cut])
+    key = lambda a: a[np.lexsort(a.T[::-1])]            # noqa: E731
+    assert np.array_equal(key(cut[cut_gap >= shell]), key(thick[inner]))
     assert first["moving"] == int((gap < 3.0 * d50).sum())
     # the voids close: the first settle moves its grains by a tenth of a grain (median;
-    # measured 0.15 d50), the second hardly (measured 0.002 d50; its largest move, a
-    # rattler's, is 0.4 of the first's largest, so the median is the measure)
+    # measured 0.15 d50 on the bed at its thickness), the second hardly (0.002 d50; its
+    # largest move, a rattler's, is 0.4 of the first's largest, so the median is the measure)
     assert first["moved_median_m"] > 0.05 * d50
     assert again["moved_median_m"] < 0.1 * first["moved_median_m"]
+    # the faces' surface against the interior's
+    at_T = np.array(sand_bed._read_csv(out["settled_at_thickness"]))
+    low_at_T, low = _face_deficit(case, at_T, pile), _face_deficit(case, cut, pile)
+    print(f"faces below the interior: {low_at_T / d50:.3f} d50 settled at the thickness, "
+          f"{low / d50:.3f} d50 settled with the headroom")
+    assert low_at_T > 0.1 * d50
+    assert abs(low) < 0.3 * low_at_T
 
 
 def test_frozen_grains_wake_under_a_hole_and_get_their_contacts(bed, tmp_path):
