@@ -187,10 +187,10 @@ ACCURACY_METRICS = ("max_scour_depth_m", "scour_hole_volume_m3", "max_deposition
                     "outside_change_rms_m", "near_eroded_volume_m3", "near_max_erosion_m",
                     "near_max_deposition_m")
 # metrics.json's three (the first above) measure from the t = 0 bed's far-field level,
-# so they hold the bed's initial shape too: a bed whose cut faces were settled starts
-# with its walls' columns up to 1.3 d50 low (scene.bed_cut_settle_d50), and its seeds'
-# spread then is mostly that shape's. The near_* three measure the same region (3 D)
-# on the bed change since the skips start, which the initial shape drops out of.
+# so they hold the bed's initial shape too: the tiling's looser ring at the pile's foot
+# (scour-paper: 0.38 mm "scour" at the release), and its seeds' spread then is mostly
+# that shape's. The near_* three measure the same region (3 D) on the bed change since
+# the skips start, which the initial shape drops out of.
 
 
 def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0) -> dict:

@@ -321,11 +321,12 @@ class Scene(Section):
                               "the tile is deposited periodic in x and y, so its copies join "
                               "without a seam")
     bed_cut_settle_d50: float = si("1", 0.0, lo=0.0, hi=50.0,
-                                   doc="sand_bed, with bed_tile_m: after the tiles are "
-                                       "assembled, the grains within this many d50 of a cut "
-                                       "face (side walls, bed ends, pile) settle against it "
-                                       "under the submerged weight, so that the released bed "
-                                       "does not slump into the cut's voids (0: off)")
+                                   doc="sand_bed, with bed_tile_m: the grains within this "
+                                       "many d50 of a cut face (side walls, bed ends, pile) "
+                                       "settle against it under the submerged weight, in the "
+                                       "tiled bed 1 d50 thicker, then trimmed to "
+                                       "bed_thickness_m: the released bed does not slump into "
+                                       "the cut's voids, and its faces start level (0: off)")
     spinup_time_s: float = si("s", 0.0, lo=0.0, hi=1.0e4,
                               doc="sand_bed, periodic_bed: coupled time with the grains held "
                                   "fixed, so the "
