@@ -27,7 +27,11 @@ put to sleep: static like a frozen grain, with the same group mask 1 | STATIC_MA
 (the checkpoint lists the sleepers). It wakes as soon as a grain in those 27 cells moves more than
 WAKE_FACTOR times the threshold (the activity spreads a cell per check, 2 d50 per
 0.05 s), or by the depth rule. No grain sleeps within
-scene.sleep_exclusion_radius_m of the pile axis. Sleepers count as the bed surface
+scene.sleep_exclusion_radius_m of the pile axis (nor in the wake band) unless it lies
+deeper than scene.sleep_exclusion_depth_m below the lowest local surface of its own and
+the 8 neighbouring columns: such a deep sleeper also wakes once the surface comes down
+to within that depth (the depth rule of the frozen grains), so near the pile every
+grain close to the surface stays integrated. Sleepers count as the bed surface
 for the depth rule. Cells rather than
 columns: with columns every sleeper under a moving surface grain woke with it
 (measured: docs/performance.md).
@@ -103,6 +107,9 @@ class Freezer:
         # and none in the wake band behind it (the downstream shear layers reach
         # farther than the horseshoe vortex does ahead: docs/rigid-pile.md)
         self.awake_wake = float(s.get("sleep_exclusion_wake_m", 0.0))
+        # but grains deeper than this below the local surface may sleep there too (0: none)
+        self.awake_depth = float(s.get("sleep_exclusion_depth_m", 0.0))
+        self.deep_asleep = set()   # sleepers inside that exclusion (woken by depth as well)
         self.pile_xy = sand_bed.pile_axis(case)
         self.slept = self.woke_from_sleep = self.woke_by_flow = 0
         # waking by the flow: hydrodynamic force change over submerged weight
@@ -131,6 +138,7 @@ class Freezer:
         # a check costs what the moving grains cost, not what the bed costs
         self._sleep_cells, self._sleep_columns = {}, {}
         self._sleep_top, self._dirty_columns = {}, set()
+        self._refreshed_columns = set()   # refreshed since the last wake(): it looks there
         self.exposed = set()
         self.frozen = [b.id for b in static if b.id not in named]
         for b in static:      # one static mask for all: see _put_to_sleep
@@ -221,6 +229,8 @@ class Freezer:
         """b is asleep: into the set and the cell and column indexes."""
         p = b.state.pos
         self.asleep.add(b.id)
+        if not self._outside_exclusion(p):
+            self.deep_asleep.add(b.id)
         self._sleep_cells.setdefault(self._cell(p), set()).add(b.id)
         k = self._column(p[0], p[1])
         self._sleep_columns.setdefault(k, set()).add(b.id)
@@ -229,6 +239,7 @@ class Freezer:
     def _unindex_sleeper(self, i):
         """Sleeper i woke (or was erased): out of the set and the indexes."""
         self.asleep.discard(i)
+        self.deep_asleep.discard(i)
         self.exposed.discard(i)
         b = O.bodies[i]
         if b is None:
@@ -260,7 +271,41 @@ class Freezer:
                     self.exposed.discard(i)
         changed = self._dirty_columns
         self._dirty_columns = set()
+        # before_fluid and the sleep check refresh too: wake() must still see these
+        self._refreshed_columns |= changed
         return changed
+
+    def _surface(self, bodies):
+        """The bed surface by column (the highest top of its moving grains and
+        sleepers) and the columns that hold moving grains."""
+        top = {}
+        for b in bodies:
+            p, r = b.state.pos, b.shape.radius
+            k = self._column(p[0], p[1])
+            z = p[2] + r
+            if z > top.get(k, -math.inf):
+                top[k] = z
+        moving_columns = set(top)
+        self._refresh_columns()
+        for k, z in self._sleep_top.items():
+            if z > top.get(k, -math.inf):
+                top[k] = z
+        return top, moving_columns
+
+    def _lowest_around(self, k, top):
+        """The lowest surface of column k and its 8 neighbours (a hole next door
+        counts); a bed column with no moving or sleeping grain left is -inf."""
+        cx, cy = k
+        return min((top.get(n, -math.inf) for n in
+                    ((cx + a, cy + c) for a in (-1, 0, 1) for c in (-1, 0, 1))
+                    if n in self.bed_columns), default=-math.inf)
+
+    def _deep(self, b, top):
+        """b's top lies more than sleep_exclusion_depth_m below the lowest surface
+        around its column."""
+        p = b.state.pos
+        low = self._lowest_around(self._column(p[0], p[1]), top)
+        return p[2] + b.shape.radius < low - self.awake_depth
 
     def fall_asleep_at_release(self):
         """scene.sleep_at_release: at the end of the spin-up the settled bed is at
@@ -274,7 +319,8 @@ class Freezer:
         grains on the paper's bed), and those outside the radius sleep too."""
         self.wake(defer=True)
         bodies = self._moving_bodies()
-        ids = [b.id for b in bodies if self._may_sleep(b.state.pos)]
+        top = self._surface(bodies)[0] if self.awake_depth > 0 else None
+        ids = [b.id for b in bodies if self._may_sleep(b, top)]
         for i in ids:
             self._put_to_sleep(i)
         # the grains left moving start from here: with no position at hand each one
@@ -284,8 +330,10 @@ class Freezer:
         self.slept += len(ids)
         self._update_bounds()
         self._fresh_collider()
+        deep = (f", {len(self.deep_asleep)} asleep there more than {self.awake_depth:g} m "
+                f"below the surface" if self.awake_depth > 0 else "")
         self.log(f"sleeping: {len(ids)} grains asleep at the release ({len(self.moving)} "
-                 f"moving within {self.awake_r:g} m of the pile axis, "
+                 f"moving within {self.awake_r:g} m of the pile axis{deep}, "
                  f"{len(self.frozen)} frozen)")
         return len(ids)
 
@@ -338,7 +386,34 @@ class Freezer:
         """The 3-D cell (COLUMN_D50 * d50 on a side) of a position, for sleeping."""
         return (*self._column(p[0], p[1]), int(math.floor(p[2] / self.h)))
 
-    def _may_sleep(self, p):
+    def _may_sleep(self, b, top):
+        """Outside the sleep exclusion, or inside it deeper than
+        scene.sleep_exclusion_depth_m below the surface (top: _surface's columns)."""
+        if self._outside_exclusion(b.state.pos):
+            return True
+        return self.awake_depth > 0 and self._deep(b, top)
+
+    def _may_fall_asleep(self, b, top, busy_near, busy_ids):
+        """A quiet grain may fall asleep where it may sleep (_may_sleep) and nothing next
+        to it moved more than the threshold: no such grain in the 27 cells around, or,
+        for a deep grain near the pile, none touching it."""
+        if self._outside_exclusion(b.state.pos):
+            return self._cell(b.state.pos) not in busy_near
+        return self._may_sleep(b, top) and not self._touching((b.id,), busy_ids)
+
+    @staticmethod
+    def _touching(ids, among):
+        """The grains of `among` in a real contact with any of ids."""
+        found = set()
+        for i in ids:
+            for I in O.interactions.withBody(i):
+                if I.isReal:
+                    j = I.id2 if I.id1 == i else I.id1
+                    if j in among:
+                        found.add(j)
+        return found
+
+    def _outside_exclusion(self, p):
         """Outside scene.sleep_exclusion_radius_m of the pile axis, and outside the wake
         band (scene.sleep_exclusion_wake_m downstream, as wide as that circle)."""
         dx, dy = p[0] - self.pile_xy[0], p[1] - self.pile_xy[1]
@@ -368,9 +443,14 @@ class Freezer:
     def sleep_and_wake(self):
         """Put quiet grains to sleep and wake sleepers next to motion; True if any changed.
         "Next to" is the 27 cells around a moving grain's cell: the grains under a
-        moving surface grain stay asleep until the motion comes down to them."""
+        moving surface grain stay asleep until the motion comes down to them. For the
+        deep sleepers near the pile it is a contact: the 27 cells reach 2-4 d50 down,
+        and the surface grains moving there after the release woke 10,466 of 14,276
+        deep sleepers at the first check (scour-paper-medium, seed 1)."""
         active, busy, moves = set(), set(), {}
-        for b in self._moving_bodies():
+        active_ids, busy_ids = set(), set()
+        bodies = self._moving_bodies()
+        for b in bodies:
             p = b.state.pos
             q = self.last_pos.get(b.id)
             moved = math.inf if q is None else (p - q).norm()
@@ -378,16 +458,28 @@ class Freezer:
             self.last_pos[b.id] = p
             if moved > self.sleep_move:
                 busy.add(self._cell(p))
+                busy_ids.add(b.id)
                 if moved > WAKE_FACTOR * self.sleep_move:
                     active.add(self._cell(p))
+                    active_ids.add(b.id)
         around = lambda cells: {(cx + a, cy + c, cz + e) for cx, cy, cz in cells
                                 for a in (-1, 0, 1) for c in (-1, 0, 1) for e in (-1, 0, 1)}
         near, busy_near = around(active), around(busy)
-        woke = [i for c in near for i in self._sleep_cells.get(c, ()) if i in self.asleep]
+        woke = [i for c in near for i in self._sleep_cells.get(c, ())
+                if i in self.asleep and i not in self.deep_asleep]
+        if self.awake_depth > 0:
+            woke += sorted(self._touching(active_ids, self.deep_asleep))
         by_motion = set(woke)
         by_flow = [i for i in self._woken_by_flow() if i not in by_motion] \
             if self.wake_force > 0 else []
         woke += by_flow
+        top = None
+        if self.awake_depth > 0:
+            # deep sleepers near the pile the surface has come down to (no motion
+            # next to them: the grains above left between two checks)
+            top = self._surface(bodies)[0]
+            woke += [i for i in self.deep_asleep - by_motion - set(by_flow)
+                     if not self._deep(O.bodies[i], top)]
         for i in woke:
             b = O.bodies[i]
             self._make_dynamic(b)
@@ -397,8 +489,7 @@ class Freezer:
             self.last_pos[i] = b.state.pos
         quiet_now = {i for i, m in moves.items() if m <= self.sleep_move}
         sleep = [i for i in quiet_now & self.quiet
-                 if self._cell(O.bodies[i].state.pos) not in busy_near
-                 and self._may_sleep(O.bodies[i].state.pos)]
+                 if self._may_fall_asleep(O.bodies[i], top, busy_near, busy_ids)]
         for i in sleep:
             self._put_to_sleep(i)
         self._drop_static_pairs(sleep)
@@ -441,18 +532,10 @@ class Freezer:
             return 0
         # moving grains and sleepers make the surface: the moving ones walked now,
         # the sleepers' column tops kept (_refresh_columns)
-        top = {}
-        for b in self._moving_bodies():
-            p, r = b.state.pos, b.shape.radius
-            k = self._column(p[0], p[1])
-            z = p[2] + r
-            if z > top.get(k, -math.inf):
-                top[k] = z
-        changed = self._refresh_columns() | self._moving_columns | set(top)
-        self._moving_columns = set(top)
-        for k, z in self._sleep_top.items():
-            if z > top.get(k, -math.inf):
-                top[k] = z
+        top, moving_columns = self._surface(self._moving_bodies())
+        changed = self._refreshed_columns | self._moving_columns | moving_columns
+        self._refreshed_columns = set()
+        self._moving_columns = moving_columns
         if self._frozen_columns is None:
             # frozen grains do not move: their columns and tops are fixed
             self._frozen_columns = {}
@@ -476,11 +559,7 @@ class Freezer:
             col = self._frozen_columns[(cx, cy)]
             if not col:
                 continue
-            # the lowest surface around: a column with no moving or sleeping
-            # grain left is -inf
-            low = min(top.get(k, -math.inf) for k in
-                      ((cx + a, cy + c) for a in (-1, 0, 1) for c in (-1, 0, 1))
-                      if k in self.bed_columns)
+            low = self._lowest_around((cx, cy), top)
             n = 0   # highest first: the grains that wake are a prefix
             while n < len(col) and col[n][0] > low - self.depth:
                 n += 1
@@ -533,5 +612,6 @@ class Freezer:
 
     def counts(self):
         return {"frozen": len(self.frozen), "woken": self.woken, "asleep": len(self.asleep),
+                "asleep_near_pile": len(self.deep_asleep),
                 "fell_asleep": self.slept, "woke_from_sleep": self.woke_from_sleep,
                 "woke_by_flow": self.woke_by_flow}

@@ -97,8 +97,8 @@ def cost(run_dir: Path, stretch_s: float) -> dict:
         "dem_steps_per_exchange": case.coupling.dem_steps_per_exchange,
         "skips": {k: getattr(case.scene, k) for k in (
             "frozen_depth_m", "fixed_base_m", "sleep_move_d50", "sleep_wake_force",
-            "sleep_exclusion_radius_m", "sleep_exclusion_wake_m", "sleep_at_release",
-            "sleep_delay_s")},
+            "sleep_exclusion_radius_m", "sleep_exclusion_wake_m", "sleep_exclusion_depth_m",
+            "sleep_at_release", "sleep_delay_s", "frozen_exclusion_radius_m")},
         "freezing_at_end": files.read_json(run_dir / "yade" / "final.json",
                                            "final state").get("freezing"),
         "requested_stretch_s": stretch_s,
@@ -175,7 +175,7 @@ ACCURACY_SEEDS = (1, 2, 3, 4)
 ACCURACY_SEEDS_MAX = 20
 NO_SKIPS = ["scene.frozen_depth_m=0", "scene.sleep_move_d50=0", "scene.sleep_at_release=false",
             "scene.sleep_delay_s=0", "scene.frozen_exclusion_radius_m=0",
-            "scene.sleep_exclusion_wake_m=0"]
+            "scene.sleep_exclusion_wake_m=0", "scene.sleep_exclusion_depth_m=0"]
 # the bed's metrics (metrics.json, the whole bed within 3 D of the pile), then the same
 # change within the sleep exclusion radius (where every grain above the frozen layer
 # moves in both runs) and outside it (where the skips put the bed to sleep)

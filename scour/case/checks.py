@@ -55,6 +55,14 @@ def check(case) -> None:
                         f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} and "
                         f"sleep_exclusion_radius_m = {case.scene.sleep_exclusion_radius_m:g} m: "
                         f"both must be > 0, or sleep_exclusion_wake_m = 0")
+    if case.scene.sleep_exclusion_depth_m > 0 and not (case.scene.sleep_move_d50 > 0 and
+                                                       case.scene.sleep_exclusion_radius_m > 0):
+        raise CaseError(f"scene.sleep_exclusion_depth_m = "
+                        f"{case.scene.sleep_exclusion_depth_m:g} m lets deep grains sleep "
+                        f"near the pile, but scene.sleep_move_d50 = "
+                        f"{case.scene.sleep_move_d50:g} and sleep_exclusion_radius_m = "
+                        f"{case.scene.sleep_exclusion_radius_m:g} m: both must be > 0, or "
+                        f"sleep_exclusion_depth_m = 0")
     if case.scene.sleep_at_release and case.scene.sleep_move_d50 <= 0:
         raise CaseError("scene.sleep_at_release = true puts the bed to sleep at the release, "
                         "but scene.sleep_move_d50 = 0 has no sleep rules to wake it by: set "

@@ -302,6 +302,17 @@ class Scene(Section):
                                            "wake: downstream of the axis up to this distance, "
                                            "within sleep_exclusion_radius_m of the centreline "
                                            "(0: the circle alone)")
+    sleep_exclusion_depth_m: float = si("m", 0.0, lo=0.0, hi=100.0,
+                                        doc="sand_bed: within the circle and the wake band, "
+                                            "a grain deeper than this below the lowest "
+                                            "local surface around it (columns of 2 d50) may "
+                                            "sleep after all, and wakes when a grain next "
+                                            "to it moves or the surface comes down to "
+                                            "within this depth (0: none sleeps there). "
+                                            "Measured to spoil the hole on "
+                                            "scour-paper-medium: the bed near the pile "
+                                            "creeps through its depth (docs/scour.md); "
+                                            "0 in every shipped case")
     sleep_at_release: bool = si("", False,
                                 doc="sand_bed: at the end of the spin-up every grain outside "
                                     "sleep_exclusion_radius_m starts asleep (the settled bed is "

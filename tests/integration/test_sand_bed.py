@@ -231,6 +231,79 @@ if os.environ.get("SAND_BED_SLEEP"):
         "flow_woke_others": sorted(asleep_before - set(fr.asleep) - {target})[:20],
         "woke_by_flow": fr.woke_by_flow - by_flow_before})
 
+if os.environ.get("SAND_BED_DEEP_SLEEP"):
+    # scene.sleep_exclusion_depth_m: the whole bed inside the exclusion, so only grains
+    # deeper than the depth below the surface around may sleep; then a hole dug through
+    # the awake grains leaves the sleepers under it at the surface, and they wake
+    import freezing
+    depth = float(os.environ["SAND_BED_DEEP_SLEEP"])
+    deep = dict(case, scene=dict(case["scene"], frozen_depth_m=0.0, sleep_move_d50=0.01,
+                                 sleep_exclusion_radius_m=1.0,
+                                 sleep_exclusion_depth_m=depth))
+    _, _, coupled, _, collider = run_scene(deep)
+    fr = freezing.Freezer(deep, collider, print)
+    O.run(100, True)
+    every = max(1, int(round(0.05 / O.dt)))
+    for _ in range(8):
+        fr.check()
+        O.run(every, True)
+    fr.check()     # and once more at once: no grain has moved since, so the dig below
+                   # is the only change the next check sees (no waking by motion)
+    # the freezer's columns: 2 d50 wide, from the bed's upstream end
+    h, x0 = 2.0 * deep["grains"]["diameter_m"], deep["scene"]["bed_x_range_m"][0]
+    col = lambda b: (math.floor((O.bodies[b].state.pos[0] - x0) / h),
+                     math.floor(O.bodies[b].state.pos[1] / h))
+    top = lambda b: O.bodies[b].state.pos[2] + O.bodies[b].shape.radius
+
+    def min_depth_below_own_column():
+        """How far the shallowest sleeper lies below the highest grain of its column."""
+        highest = {}
+        for b in coupled:
+            if O.bodies[b] is not None:
+                highest[col(b)] = max(highest.get(col(b), -1.0), top(b))
+        return min((highest[col(b)] - top(b) for b in fr.asleep), default=None)
+
+    asleep = set(fr.asleep)
+    out["deep_sleep"] = {
+        "grains": len(coupled), "asleep": len(asleep), "deep_asleep": len(fr.deep_asleep),
+        "min_depth_below_own_column": min_depth_below_own_column()}
+    # the hole: 8 x 8 mm around the sleeper nearest to the sleepers' centroid (where the
+    # bed sleeps depends on where it still settles)
+    cx = sum(O.bodies[b].state.pos[0] for b in asleep) / max(1, len(asleep))
+    cy = sum(O.bodies[b].state.pos[1] for b in asleep) / max(1, len(asleep))
+    mid = min(asleep, key=lambda b: (O.bodies[b].state.pos[0] - cx) ** 2
+              + (O.bodies[b].state.pos[1] - cy) ** 2)
+    mx, my = O.bodies[mid].state.pos[0], O.bodies[mid].state.pos[1]
+    hole = (mx - 4e-3, mx + 4e-3, my - 4e-3, my + 4e-3)
+    inside = lambda p: hole[0] <= p[0] <= hole[1] and hole[2] <= p[1] <= hole[3]
+    under = [b for b in asleep if inside(O.bodies[b].state.pos)]
+    for b in list(coupled):
+        if O.bodies[b].dynamic and inside(O.bodies[b].state.pos):
+            O.bodies.erase(b)
+    fr.check()
+    woke = [b for b in asleep if b not in fr.asleep]
+    out["deep_sleep"].update({
+        "min_depth_after_dig": min_depth_below_own_column(),
+        "under_hole": len(under), "under_hole_awake": sum(1 for b in under if b not in fr.asleep),
+        "hole": hole, "woke_xy": [list(O.bodies[b].state.pos)[:2] for b in woke],
+        "asleep_xy": [list(O.bodies[b].state.pos)[:2] for b in fr.asleep][:2000]})
+    # waking by motion, near the pile, is by contact: shift a moving grain that
+    # touches deep sleepers by 0.1 d50 (5x the threshold is 0.05 d50), in place, so that
+    # its contacts are still there at the check; those sleepers wake, hardly any other
+    pairs = [(i.id1, i.id2) if O.bodies[i.id1].dynamic else (i.id2, i.id1)
+             for i in O.interactions if i.isReal and O.bodies[i.id1].dynamic
+             != O.bodies[i.id2].dynamic and {i.id1, i.id2} & fr.deep_asleep]
+    kick = pairs[0][0]
+    touched = {j for k, j in pairs if k == kick}
+    others = set(fr.deep_asleep) - touched
+    p = O.bodies[kick].state.pos
+    O.bodies[kick].state.pos = (p[0] + 0.1 * deep["grains"]["diameter_m"], p[1], p[2])
+    fr.check()
+    out["deep_sleep"].update({"touched": len(touched),
+                              "touched_awake": sum(1 for j in touched if j not in fr.asleep),
+                              "others": len(others),
+                              "others_awake": sum(1 for j in others if j not in fr.asleep)})
+
 if os.environ.get("SAND_BED_WALL_TILES"):
     # the same tile deposited between walls (the first tiled beds), for contrast
     t0 = time.time()
@@ -257,7 +330,7 @@ print("RESULT " + json.dumps(out), flush=True)
 
 
 def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False,
-          wall_tiles=False, resettle=False):
+          wall_tiles=False, resettle=False, deep_sleep=None):
     if not Path("/usr/bin/yade-double").exists():
         pytest.fail("YADE is not installed (/usr/bin/yade-double); run `make deps`")
     from scour.launch.environment import yadeimport_link as _yadeimport_link
@@ -273,6 +346,8 @@ def _yade(tmp_path, case, cache, add=False, timeout=240, wake=None, sleep=False,
         env["SAND_BED_WAKE"] = ",".join(str(v) for v in wake)
     if sleep:
         env["SAND_BED_SLEEP"] = "1"
+    if deep_sleep:
+        env["SAND_BED_DEEP_SLEEP"] = str(deep_sleep)
     if wall_tiles:
         env["SAND_BED_WALL_TILES"] = "1"
     if resettle:
@@ -611,3 +686,29 @@ def test_resting_grains_sleep_without_contacts_and_wake_next_to_motion(bed, tmp_
     assert out["flow_below_threshold_asleep"]
     assert out["flow_target_awake"] and out["woke_by_flow"] == 1
     assert out["flow_woke_others"] == []
+
+
+def test_deep_grains_near_the_pile_sleep_and_wake_when_the_surface_comes_down(bed, tmp_path):
+    """yade_scripts/freezing.py, scene.sleep_exclusion_depth_m: inside the sleep
+    exclusion only grains deeper than the depth below the surface around them sleep
+    (none of the surface layer does); digging the awake grains away above some of them
+    wakes the sleepers the new surface came within the depth of, leaves the deeper ones
+    asleep, and wakes no sleeper farther than a column from the hole."""
+    d50 = CASE["grains"]["diameter_m"]
+    depth = 1.0 * d50      # of this 4 d50 bed, the lower half or so may sleep
+    out = _yade(tmp_path, CASE, bed["cache"], deep_sleep=depth)["deep_sleep"]
+    print({k: v for k, v in out.items() if k not in ("woke_xy", "asleep_xy")})
+    assert out["asleep"] > 0.05 * out["grains"]
+    assert out["deep_asleep"] == out["asleep"]       # the exclusion covers the whole bed
+    assert out["min_depth_below_own_column"] > depth
+    assert out["under_hole"] > 10 and 10 < out["under_hole_awake"] <= out["under_hole"]
+    assert out["min_depth_after_dig"] > depth
+    x0, x1, y0, y1 = out["hole"]
+    reach = 2 * 2.0 * d50                             # the hole's columns +- one
+    far = [xy for xy in out["woke_xy"] if not (x0 - reach <= xy[0] <= x1 + reach
+                                               and y0 - reach <= xy[1] <= y1 + reach)]
+    assert not far, far[:5]
+    # the kick: every deep sleeper it touched woke, almost no other (those whose
+    # surface the kick itself lowered may, by depth)
+    assert out["touched"] > 0 and out["touched_awake"] == out["touched"]
+    assert out["others_awake"] < 0.05 * out["others"]

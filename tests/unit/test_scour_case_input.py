@@ -107,3 +107,16 @@ def test_wake_band_needs_the_sleep_rules_and_a_circle():
         assert "scene.sleep_exclusion_wake_m = 0.008 m" in str(e.value), str(e.value)
     c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_wake_m=0.008"])
     assert c.scene.sleep_exclusion_wake_m == 0.008
+
+
+def test_deep_sleep_near_the_pile_needs_the_sleep_rules_and_a_circle():
+    for over in (["scene.sleep_exclusion_depth_m=5e-4", "scene.sleep_move_d50=0",
+                  "scene.sleep_at_release=false"],
+                 ["scene.sleep_exclusion_depth_m=5e-4", "scene.sleep_exclusion_radius_m=0"]):
+        with pytest.raises(case_mod.CaseError) as e:
+            case_mod.load(ROOT / "cases" / "scour-paper-tiny", over)
+        assert "scene.sleep_exclusion_depth_m = 0.0005 m" in str(e.value), str(e.value)
+    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_depth_m=5e-4"])
+    assert c.scene.sleep_exclusion_depth_m == 5e-4
+    with pytest.raises(case_mod.CaseError, match="sleep_exclusion_depth_m"):
+        case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_depth_m=-1"])
