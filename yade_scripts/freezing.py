@@ -399,7 +399,8 @@ class Freezer:
         for a deep grain near the pile, none touching it."""
         if self._outside_exclusion(b.state.pos):
             return self._cell(b.state.pos) not in busy_near
-        return self._may_sleep(b, top) and not self._touching((b.id,), busy_ids)
+        return (self.awake_depth > 0 and self._deep(b, top)
+                and not self._touching((b.id,), busy_ids))
 
     @staticmethod
     def _touching(ids, among):
@@ -467,19 +468,18 @@ class Freezer:
         near, busy_near = around(active), around(busy)
         woke = [i for c in near for i in self._sleep_cells.get(c, ())
                 if i in self.asleep and i not in self.deep_asleep]
+        top = None
         if self.awake_depth > 0:
-            woke += sorted(self._touching(active_ids, self.deep_asleep))
+            # deep sleepers near the pile: touched by motion, or the surface has come
+            # down to them (the grains above left between two checks)
+            top = self._surface(bodies)[0]
+            touched = self._touching(active_ids, self.deep_asleep)
+            woke += sorted(touched)
+            woke += [i for i in self.deep_asleep - touched if not self._deep(O.bodies[i], top)]
         by_motion = set(woke)
         by_flow = [i for i in self._woken_by_flow() if i not in by_motion] \
             if self.wake_force > 0 else []
         woke += by_flow
-        top = None
-        if self.awake_depth > 0:
-            # deep sleepers near the pile the surface has come down to (no motion
-            # next to them: the grains above left between two checks)
-            top = self._surface(bodies)[0]
-            woke += [i for i in self.deep_asleep - by_motion - set(by_flow)
-                     if not self._deep(O.bodies[i], top)]
         for i in woke:
             b = O.bodies[i]
             self._make_dynamic(b)

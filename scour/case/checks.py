@@ -16,6 +16,18 @@ from .params import allowed_range
 from .sediment import check_regime
 
 
+def _needs_sleep_circle(case, name: str, does: str) -> None:
+    """scene.<name> (m) refines the sleep exclusion: it needs the sleep rules
+    (sleep_move_d50 > 0) and the circle (sleep_exclusion_radius_m > 0) to mean anything."""
+    value = getattr(case.scene, name)
+    if value > 0 and not (case.scene.sleep_move_d50 > 0 and
+                          case.scene.sleep_exclusion_radius_m > 0):
+        raise CaseError(f"scene.{name} = {value:g} m {does}, but "
+                        f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} and "
+                        f"sleep_exclusion_radius_m = {case.scene.sleep_exclusion_radius_m:g} m: "
+                        f"both must be > 0, or {name} = 0")
+
+
 def check(case) -> None:
     """Every cross-parameter check of a case, before anything is launched."""
     if case.fluid_only:
@@ -48,21 +60,9 @@ def check(case) -> None:
         raise CaseError(f"scene.sleep_delay_s = {case.scene.sleep_delay_s:g} s delays the "
                         f"bed's sleep at the release, but scene.sleep_at_release = false: set "
                         f"sleep_at_release = true or sleep_delay_s = 0")
-    if case.scene.sleep_exclusion_wake_m > 0 and not (case.scene.sleep_move_d50 > 0 and
-                                                      case.scene.sleep_exclusion_radius_m > 0):
-        raise CaseError(f"scene.sleep_exclusion_wake_m = {case.scene.sleep_exclusion_wake_m:g} m "
-                        f"keeps a band behind the pile awake, as wide as the sleep circle, but "
-                        f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} and "
-                        f"sleep_exclusion_radius_m = {case.scene.sleep_exclusion_radius_m:g} m: "
-                        f"both must be > 0, or sleep_exclusion_wake_m = 0")
-    if case.scene.sleep_exclusion_depth_m > 0 and not (case.scene.sleep_move_d50 > 0 and
-                                                       case.scene.sleep_exclusion_radius_m > 0):
-        raise CaseError(f"scene.sleep_exclusion_depth_m = "
-                        f"{case.scene.sleep_exclusion_depth_m:g} m lets deep grains sleep "
-                        f"near the pile, but scene.sleep_move_d50 = "
-                        f"{case.scene.sleep_move_d50:g} and sleep_exclusion_radius_m = "
-                        f"{case.scene.sleep_exclusion_radius_m:g} m: both must be > 0, or "
-                        f"sleep_exclusion_depth_m = 0")
+    _needs_sleep_circle(case, "sleep_exclusion_wake_m",
+                        "keeps a band behind the pile awake, as wide as the sleep circle")
+    _needs_sleep_circle(case, "sleep_exclusion_depth_m", "lets deep grains sleep near the pile")
     if case.scene.sleep_at_release and case.scene.sleep_move_d50 <= 0:
         raise CaseError("scene.sleep_at_release = true puts the bed to sleep at the release, "
                         "but scene.sleep_move_d50 = 0 has no sleep rules to wake it by: set "

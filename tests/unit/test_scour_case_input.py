@@ -98,25 +98,22 @@ def test_fixed_base_leaves_a_free_bed_on_top():
     assert case_mod.load(ROOT / "cases" / "scour-paper-tiny").scene.fixed_base_m == 2.7e-4
 
 
-def test_wake_band_needs_the_sleep_rules_and_a_circle():
-    for over in (["scene.sleep_exclusion_wake_m=0.008", "scene.sleep_move_d50=0",
+@pytest.mark.parametrize("name, value, shown", [
+    ("sleep_exclusion_wake_m", 0.008, "0.008"),      # the band behind the pile
+    ("sleep_exclusion_depth_m", 5e-4, "0.0005"),     # deep sleepers near the pile
+])
+def test_refinements_of_the_sleep_exclusion_need_the_sleep_rules_and_a_circle(name, value,
+                                                                              shown):
+    for over in ([f"scene.{name}={value}", "scene.sleep_move_d50=0",
                   "scene.sleep_at_release=false"],
-                 ["scene.sleep_exclusion_wake_m=0.008", "scene.sleep_exclusion_radius_m=0"]):
+                 [f"scene.{name}={value}", "scene.sleep_exclusion_radius_m=0"]):
         with pytest.raises(case_mod.CaseError) as e:
             case_mod.load(ROOT / "cases" / "scour-paper-tiny", over)
-        assert "scene.sleep_exclusion_wake_m = 0.008 m" in str(e.value), str(e.value)
-    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_wake_m=0.008"])
-    assert c.scene.sleep_exclusion_wake_m == 0.008
+        assert f"scene.{name} = {shown} m" in str(e.value), str(e.value)
+    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", [f"scene.{name}={value}"])
+    assert getattr(c.scene, name) == value
 
 
-def test_deep_sleep_near_the_pile_needs_the_sleep_rules_and_a_circle():
-    for over in (["scene.sleep_exclusion_depth_m=5e-4", "scene.sleep_move_d50=0",
-                  "scene.sleep_at_release=false"],
-                 ["scene.sleep_exclusion_depth_m=5e-4", "scene.sleep_exclusion_radius_m=0"]):
-        with pytest.raises(case_mod.CaseError) as e:
-            case_mod.load(ROOT / "cases" / "scour-paper-tiny", over)
-        assert "scene.sleep_exclusion_depth_m = 0.0005 m" in str(e.value), str(e.value)
-    c = case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_depth_m=5e-4"])
-    assert c.scene.sleep_exclusion_depth_m == 5e-4
+def test_a_negative_deep_sleep_depth_is_refused():
     with pytest.raises(case_mod.CaseError, match="sleep_exclusion_depth_m"):
         case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_depth_m=-1"])
