@@ -306,6 +306,10 @@ def main(argv=None) -> int:
     b.add_argument("--accuracy", action="store_true",
                    help="paper: the skips against full runs on scour-paper-tiny (or --case), "
                         "--seeds seeds")
+    b.add_argument("--full-set", action="append", metavar="SECTION.KEY=VALUE",
+                   help="paper --accuracy: override a case value in the full runs only, after "
+                        "--set: the reference is then the full model with another setting "
+                        "(e.g. the stiffer grains a softer contact is checked against)")
     b.add_argument("--seeds", type=int, default=4,
                    help="paper --accuracy: bed seeds 1..N, each with and without the skips "
                         "(default 4; at least 2: the spread is the full runs' range)")

@@ -100,6 +100,7 @@ UNBALANCED_TOL = 0.01    # utils.unbalancedForce()
 SPEED_TOL = 0.01         # RMS grain speed over sqrt(g d50)
 SPEED_MAX_TOL = 0.1      # a 'fast' grain: speed over sqrt(g d50) above this
 FAST_FRACTION = 1e-3     # at most this share of the grains may be fast
+RELAX_CONTACT_TIMES = 20  # a relaxed bed settles at least this many of its contact times
 PILE_MAX_DEVIATION_D50 = 0.02   # facet polygon vs circle, in d50
 STATIC_MASK = 2          # group-mask bit of bodies that never move: frozen grains, walls, pile
 # group-mask bit of the grains a freezer lets move: the integrator's mask, so that
@@ -188,7 +189,8 @@ def bed_parameters(case):
         "bed_thickness_m": T, "seed": int(case["scene"]["seed"]),
         "gravity_m_s2": [float(v) for v in case["run"]["gravity_m_s2"]],
         "fluid_rho_kg_m3": float(case["fluid"]["rho_kg_m3"]),
-    }
+    } | ({"relaxed": True, "deposited_contact_time_s": _deposit_contact_time_s(case)}
+         if _relax(case) else {})                                    # else keys unchanged
     if _periodic(case):
         return common | {"scene": "periodic_bed",
                          "cell_m": [float(v) for v in case["domain"]["max_m"][:2]]}
@@ -200,6 +202,65 @@ def bed_parameters(case):
          if _tile(case) else {}) | (
         {"bed_cut_settle_d50": _cut_settle_d50(case), "bed_cut_headroom_d50": CUT_HEADROOM_D50}
         if _cut_settle_d50(case) else {})
+
+
+def _deposit_contact_time_s(case):
+    """The contact time the bed is deposited with: scene.bed_contact_time_s, or the
+    grains' own when that is 0."""
+    return float(case["scene"].get("bed_contact_time_s", 0.0)) or float(
+        case["grains"]["contact_time_s"])
+
+
+def _relax(case):
+    """scene.bed_relax (a channel bed only)."""
+    return bool(case["scene"].get("bed_relax", False)) and not _periodic(case)
+
+
+def _as_deposited(case):
+    """The bed a relaxed case starts from: deposited with the bed's contact time
+    (scene.bed_contact_time_s: the deposition's material and step), not relaxed."""
+    sub = json.loads(json.dumps(case))
+    sub["grains"]["contact_time_s"] = _deposit_contact_time_s(case)
+    sub["scene"]["bed_contact_time_s"] = 0.0
+    sub["scene"]["bed_relax"] = False
+    return sub
+
+
+def _relaxed(case, grains):
+    """(grains, stats): the deposited bed settled again, whole, under the submerged
+    weight with the grains' contact time (scene.bed_relax), so that it is at rest under
+    the run's contact law: its overlaps those of the run's stiffness (the deposition's
+    may be another, scene.bed_contact_time_s), its packing consolidated. Unrelaxed, a
+    bed of 2.5x softer grains sank 6 um more at the release than the 2e-4 s bed's, in
+    0.03 s (scour-paper-medium beyond 1 D); and the bed change counts that as erosion."""
+    T, _, _ = _bed(case)
+    d50 = float(case["grains"]["diameter_m"])
+    gravity = tuple(float(v) for v in case["run"]["gravity_m_s2"])
+    sub = _submerged_factor(case)
+    gmag = math.sqrt(sum(v * v for v in gravity))
+    wall0 = time.time()
+    with _preparation_scene():
+        mat = _grain_material(case["grains"])
+        _walls(case, mat, outlet=True)
+        _pile_facets(case, mat, T + 2 * d50)
+        ids = [O.bodies.append(sphere((x, y, z), r, material=mat)) for x, y, z, r in grains]
+        O.engines = _engines(tuple(sub * v for v in gravity))
+        O.dt = critical_step(case)
+        # at least RELAX_CONTACT_TIMES contact times: the overlaps settle within a few
+        # contact times a layer
+        st = _settle(ids, RELAX_CONTACT_TIMES * float(case["grains"]["contact_time_s"]),
+                     0.5, math.sqrt(sub * gmag * d50), "relaxing the bed to the grains' "
+                     "contact time")
+        out = [(*O.bodies[b].state.pos, O.bodies[b].shape.radius) for b in ids]
+    sank = sorted(g[2] - o[2] for g, o in zip(grains, out))
+    st.update(contact_time_s=float(case["grains"]["contact_time_s"]),
+              deposited_contact_time_s=_deposit_contact_time_s(case),
+              sank_median_m=sank[len(sank) // 2], sank_max_m=sank[-1],
+              wall_s=time.time() - wall0)
+    log(f"bed relaxed to contact time {st['contact_time_s']:g} s (deposited at "
+        f"{st['deposited_contact_time_s']:g} s) in {st['wall_s']:.1f} s: sank median "
+        f"{1e6 * st['sank_median_m']:.2f} um, max {1e6 * st['sank_max_m']:.2f} um")
+    return out, st
 
 
 def _cut_settle_d50(case):
@@ -887,7 +948,14 @@ def load_or_deposit(case, cache_dir):
             info.update(cache="hit", grains=len(grains), deposit_wall_s=0.0,
                         wall_s=time.time() - t0)
             return grains, info
-    if _cut_settle_d50(case):
+    if _relax(case):
+        # the bed as deposited keeps its own cache entry: runs at other contact times
+        # share it
+        stiff, stiff_info = load_or_deposit(_as_deposited(case), cache_dir)
+        grains, relax = _relaxed(case, stiff)
+        stats = {"deposited_bed_key": stiff_info["key"], "relax": relax,
+                 "deposit_wall_s": stiff_info["deposit_wall_s"] + relax["wall_s"]}
+    elif _cut_settle_d50(case):
         # the bed as assembled keeps its own cache entry: another band reuses it
         uncut, uncut_info = load_or_deposit(_uncut_case(case), cache_dir)
         grains, stats = _cut_settled(case, uncut, {

@@ -131,6 +131,10 @@ def command(args) -> int:
     from scour.core.atomic import write_json, write_text
     from scour.launch import prepare, run
     over = list(getattr(args, "set", None) or [])
+    if getattr(args, "full_set", None) and not getattr(args, "accuracy", False):
+        raise case_mod.CaseError(f"--full-set {args.full_set[0]}: sets the full runs of "
+                                 f"`bench paper --accuracy`, and this bench has none: add "
+                                 f"--accuracy, or use --set")
     if getattr(args, "accuracy", False):
         if not 2 <= args.seeds <= ACCURACY_SEEDS_MAX:
             raise case_mod.CaseError(f"--seeds = {args.seeds}: allowed range [2, {ACCURACY_SEEDS_MAX}] "
@@ -141,7 +145,8 @@ def command(args) -> int:
                                      f"{', '.join(ACCURACY_CASES)}")
         out = Path(args.out or "runs/bench-paper-accuracy")
         a = accuracy(out, over, args.stretch if args.stretch is not None else 0.03,
-                     reuse=args.reuse, seeds=tuple(range(1, args.seeds + 1)), case_name=name)
+                     reuse=args.reuse, seeds=tuple(range(1, args.seeds + 1)), case_name=name,
+                     full_overrides=list(getattr(args, "full_set", None) or []))
         write_json(out / "accuracy.json", a)
         write_text(out / "accuracy.md", accuracy_table(a) + "\n")
         print(accuracy_table(a))
@@ -242,11 +247,32 @@ def _change_inside_outside(run_dir: Path, radius_m: float, t_from_s: float = 0.0
     return out
 
 
+def _same_settings(run_dir: Path, case) -> None:
+    """Refuse to reuse a finished run whose case differs from the one the bench would
+    run: its numbers would be reported under the wrong settings. Keys the run's
+    case.json lacks (declared after it ran) are not compared."""
+    from scour.core import files
+    ran = files.read_json(run_dir / "case.json", "case")
+    want = case.as_dict()
+    for sec, values in want.items():
+        if sec in ("derived", "name") or not isinstance(values, dict):
+            continue
+        for key, v in values.items():
+            old = ran.get(sec, {}).get(key, v)
+            if old != v:
+                raise case_mod.CaseError(
+                    f"--reuse: {run_dir} ran with {sec}.{key} = {old!r}, this bench asks "
+                    f"{v!r}: run without --reuse, or with another --out")
+
+
 def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
-             seeds=ACCURACY_SEEDS, case_name=ACCURACY_CASE) -> dict:
+             seeds=ACCURACY_SEEDS, case_name=ACCURACY_CASE, full_overrides=()) -> dict:
     """case_name (scour-paper-tiny by default) with the skips and without, on bed seeds
     1..n: the bed change and the scour metrics of each pair against the seed-to-seed
-    spread of the full runs (their range: max - min over the seeds)."""
+    spread of the full runs (their range: max - min over the seeds). full_overrides
+    apply to the full runs only (after overrides): the reference is then the full
+    model with those settings, and the comparison measures the skips and the settings
+    together."""
     from scour.core import files
     from scour.launch import prepare, run
     rows = []
@@ -256,11 +282,13 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
     skip = stretch_case(case_name, list(overrides), stretch_s)
     t_from = skip.scene.spinup_time_s + skip.scene.sleep_delay_s
     for seed in seeds:
-        for label, extra in (("skips", []), ("full", NO_SKIPS)):
+        for label, extra in (("skips", []), ("full", NO_SKIPS + list(full_overrides))):
             c = stretch_case(case_name, list(overrides) + extra + [f"scene.seed={seed}"],
                              stretch_s)
             run_dir = out / f"seed{seed}-{label}"
-            if not (reuse and (run_dir / "metrics.json").exists()):
+            if reuse and (run_dir / "metrics.json").exists():
+                _same_settings(run_dir, c)
+            else:
                 run_dir = prepare.check_out(run_dir)
                 print(f"[bench] paper accuracy: seed {seed}, {label} -> {run_dir}", flush=True)
                 from scour.launch import finish
@@ -283,7 +311,8 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
                       "within_spread": all(d <= spread for d in diffs)}
     speed = [get[(s, "full")]["wall_s"] / get[(s, "skips")]["wall_s"] for s in seeds]
     return {"case": case_name, "stretch_s": stretch_s, "seeds": list(seeds),
-            "change_from_t_s": t_from,
+            "change_from_t_s": t_from, "overrides": list(overrides),
+            "full_overrides": list(full_overrides),
             "rows": rows, "verdict": verdict,
             "speedup": speed}
 

@@ -43,10 +43,8 @@ def check(case) -> None:
             f"fluid.mu_Pa_s = {case.fluid.mu_Pa_s:g} Pa s) disagrees with "
             f"scene.expected_Re = {exp_re:g}: check the viscosity unit (mPa s vs Pa s) "
             f"and the densities; allowed: within a factor 2")
-    if case.scene.kind == "sand_bed":   # geometry and grain size before the steps
-        check_sand_bed(case)
-    elif case.scene.kind == "periodic_bed":
-        check_periodic_bed(case)
+    if case.scene.kind in ("sand_bed", "periodic_bed"):   # geometry, grains before the steps
+        check_bed(case)
     elif case.scene.sleep_move_d50 > 0:
         raise CaseError(f"scene.sleep_move_d50 = {case.scene.sleep_move_d50:g} puts resting "
                         f"grains of a sand bed to sleep, but scene.kind = "
@@ -116,6 +114,16 @@ def check(case) -> None:
 def check_bed(case) -> None:
     """The deposited bed of a sand_bed or periodic_bed scene (YADE's sand_bed.py asks
     here, so both sides refuse the same beds)."""
+    s = case.scene
+    if s.bed_relax and s.kind != "sand_bed":
+        raise CaseError(f"scene.bed_relax = true relaxes a deposited channel bed; scene.kind "
+                        f"= {s.kind!r} deposits and relaxes its bed its own way: set false, "
+                        f"or scene.kind = 'sand_bed'")
+    if s.bed_contact_time_s not in (0.0, case.grains.contact_time_s) and not s.bed_relax:
+        raise CaseError(f"scene.bed_contact_time_s = {s.bed_contact_time_s:g} s deposits the "
+                        f"bed with other contacts than grains.contact_time_s = "
+                        f"{case.grains.contact_time_s:g} s, and scene.bed_relax = false would "
+                        f"release it with their overlaps: set scene.bed_relax = true, or 0")
     (check_periodic_bed if case.scene.kind == "periodic_bed" else check_sand_bed)(case)
 
 

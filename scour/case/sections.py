@@ -331,6 +331,19 @@ class Scene(Section):
                               "bed ([0, 0]: whole bed). For beds too large to deposit here; "
                               "the tile is deposited periodic in x and y, so its copies join "
                               "without a seam")
+    bed_contact_time_s: float = si("s", 0.0, lo=0.0, hi=1.0,
+                                   doc="sand_bed, with bed_relax: the contact time the bed is "
+                                       "deposited (and its cut faces settled) with, if not "
+                                       "grains.contact_time_s (0: the grains'). The packing "
+                                       "does not depend on the stiffness while overlaps stay "
+                                       "well under 1 % of d50 (docs/sand-bed.md), so runs "
+                                       "that differ in contact time share one deposition: "
+                                       "the same grains")
+    bed_relax: bool = si("", False,
+                         doc="sand_bed: the deposited bed is settled again, whole, under the "
+                             "submerged weight with the grains' contact time before it is "
+                             "cached: the bed is at rest under the run's contact law when it "
+                             "is released, instead of consolidating then (docs/sand-bed.md)")
     bed_cut_settle_d50: float = si("1", 0.0, lo=0.0, hi=50.0,
                                    doc="sand_bed, with bed_tile_m: the grains within this "
                                        "many d50 of a cut face (side walls, bed ends, pile) "

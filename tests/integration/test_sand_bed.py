@@ -460,6 +460,33 @@ def test_key_changes_with_the_bed_only():
     assert sand_bed.bed_key(c) == key
 
 
+def test_a_relaxed_bed_has_a_key_of_its_own_and_shares_its_deposition():
+    """scene.bed_relax: the relaxed bed is keyed by the run's contact time and the
+    deposition's (scene.bed_contact_time_s); the bed it relaxes keeps the deposition's
+    own key, so runs at other contact times share it."""
+    key = sand_bed.bed_key(CASE)
+    t_bed = CASE["grains"]["contact_time_s"]
+    relaxed = copy.deepcopy(CASE)
+    relaxed["scene"]["bed_relax"] = True
+    assert sand_bed.bed_key(relaxed) != key
+    softer = copy.deepcopy(relaxed)
+    softer["grains"]["contact_time_s"] = 2.5 * t_bed
+    softer["scene"]["bed_contact_time_s"] = t_bed
+    plain = copy.deepcopy(CASE)
+    plain["grains"]["contact_time_s"] = 2.5 * t_bed
+    assert len({sand_bed.bed_key(c) for c in (CASE, relaxed, softer, plain)}) == 4
+    # the deposition reads the bed's time (its material and its step), not relaxed
+    for c in (relaxed, softer):
+        deposited = sand_bed._as_deposited(c)
+        assert deposited["grains"]["contact_time_s"] == t_bed
+        assert sand_bed.critical_step(deposited) == sand_bed.critical_step(CASE)
+        assert sand_bed.bed_key(deposited) == key
+    # bed_contact_time_s the grains' own changes nothing
+    same = copy.deepcopy(CASE)
+    same["scene"]["bed_contact_time_s"] = t_bed
+    assert sand_bed.bed_key(same) == key
+
+
 def test_a_bed_thinner_than_three_grains_is_refused(tmp_path):
     c = copy.deepcopy(CASE)
     c["scene"]["bed_thickness_m"] = 2 * c["grains"]["diameter_m"]

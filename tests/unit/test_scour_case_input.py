@@ -1,4 +1,6 @@
 """Bad input for a scour case is refused before launch, naming the parameter."""
+import json
+
 import pytest
 
 from conftest import ROOT
@@ -117,3 +119,50 @@ def test_refinements_of_the_sleep_exclusion_need_the_sleep_rules_and_a_circle(na
 def test_a_negative_deep_sleep_depth_is_refused():
     with pytest.raises(case_mod.CaseError, match="sleep_exclusion_depth_m"):
         case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.sleep_exclusion_depth_m=-1"])
+
+
+@pytest.mark.parametrize("case, overrides, words", [
+    ("bedload-paper", ["scene.bed_relax=true"], ["scene.bed_relax", "periodic_bed"]),
+    ("scour-paper-tiny", ["scene.bed_contact_time_s=1e-4"],
+     ["scene.bed_contact_time_s", "0.0001", "grains.contact_time_s", "0.0002",
+      "scene.bed_relax"]),
+])
+def test_a_bed_relax_is_refused_where_it_cannot_do_what_it_says(case, overrides, words):
+    """scene.bed_relax relaxes a deposited channel bed (sand_bed.py), and a bed deposited
+    with other contacts than the run's must be relaxed."""
+    with pytest.raises(case_mod.CaseError) as e:
+        case_mod.load(ROOT / "cases" / case, overrides)
+    for w in words:
+        assert w in str(e.value), (w, str(e.value))
+
+
+
+def test_a_bed_deposited_with_the_grains_own_contact_time_needs_no_relax():
+    case_mod.load(ROOT / "cases" / "scour-paper-tiny", ["scene.bed_contact_time_s=2e-4"])
+    case_mod.load(ROOT / "cases" / "scour-paper-tiny", [
+        "scene.bed_contact_time_s=2e-4", "grains.contact_time_s=5e-4", "scene.bed_relax=true",
+        "coupling.dem_steps_per_exchange=8"])
+
+
+def test_the_accuracy_bench_refuses_to_reuse_a_run_of_other_settings(tmp_path):
+    """--reuse reports finished runs under the bench's settings: a run made with
+    others is refused, naming the setting; keys its case.json lacks are not compared."""
+    from scour.bench import paper
+    c = paper.stretch_case("scour-paper-tiny", [], 0.01)
+    ran = c.as_dict()
+    del ran["scene"]["bed_contact_time_s"]           # declared after the run
+    (tmp_path / "case.json").write_text(json.dumps(ran))
+    paper._same_settings(tmp_path, c)
+    softer = paper.stretch_case("scour-paper-tiny", ["grains.contact_time_s=5e-4"], 0.01)
+    with pytest.raises(case_mod.CaseError) as e:
+        paper._same_settings(tmp_path, softer)
+    assert "grains.contact_time_s" in str(e.value) and "--reuse" in str(e.value)
+
+
+def test_full_run_settings_without_the_accuracy_bench_are_refused(capsys, tmp_path):
+    from scour import cli
+    assert cli.main(["bench", "paper", "--full-set", "grains.contact_time_s=2e-4",
+                     "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "bad input" in err and "--full-set" in err and "--accuracy" in err
+    assert not (tmp_path / "o").exists(), "nothing may be launched or written"
