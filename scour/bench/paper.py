@@ -281,14 +281,22 @@ def accuracy(out: Path, overrides=(), stretch_s=0.03, reuse=False,
     # (the full run's t = 0 surface equals its release's: the spin-up holds the bed)
     skip = stretch_case(case_name, list(overrides), stretch_s)
     t_from = skip.scene.spinup_time_s + skip.scene.sleep_delay_s
+    # every run's case, and every reused run's settings, checked before the first
+    # launch: a bad --full-set or a stale run is refused now, not after hours of runs
+    cases = {}
     for seed in seeds:
         for label, extra in (("skips", []), ("full", NO_SKIPS + list(full_overrides))):
             c = stretch_case(case_name, list(overrides) + extra + [f"scene.seed={seed}"],
                              stretch_s)
+            done = reuse and (out / f"seed{seed}-{label}" / "metrics.json").exists()
+            if done:
+                _same_settings(out / f"seed{seed}-{label}", c)
+            cases[(seed, label)] = c, done
+    for seed in seeds:
+        for label in ("skips", "full"):
+            c, done = cases[(seed, label)]
             run_dir = out / f"seed{seed}-{label}"
-            if reuse and (run_dir / "metrics.json").exists():
-                _same_settings(run_dir, c)
-            else:
+            if not done:
                 run_dir = prepare.check_out(run_dir)
                 print(f"[bench] paper accuracy: seed {seed}, {label} -> {run_dir}", flush=True)
                 from scour.launch import finish

@@ -166,3 +166,15 @@ def test_full_run_settings_without_the_accuracy_bench_are_refused(capsys, tmp_pa
     err = capsys.readouterr().err
     assert "bad input" in err and "--full-set" in err and "--accuracy" in err
     assert not (tmp_path / "o").exists(), "nothing may be launched or written"
+
+
+@pytest.mark.parametrize("value", ["grains.contact_time_s=nan", "grains.contact_time_s=abc",
+                                   "foo.bar=1"])
+def test_a_bad_full_run_setting_is_refused_before_any_run(capsys, tmp_path, value):
+    """The full runs' cases are built before the first (skipped) run is launched."""
+    from scour import cli
+    assert cli.main(["bench", "paper", "--accuracy", "--seeds", "2", "--out",
+                     str(tmp_path / "o"), "--full-set", value]) == 2
+    err = capsys.readouterr().err
+    assert "bad input" in err and value.split("=")[0].split(".")[0] in err
+    assert not (tmp_path / "o").exists(), "nothing may be launched or written"
