@@ -212,8 +212,8 @@ def _deposit_contact_time_s(case):
 
 
 def _relax(case):
-    """scene.bed_relax (a channel bed only)."""
-    return bool(case["scene"].get("bed_relax", False)) and not _periodic(case)
+    """scene.bed_relax (check refuses it on a periodic bed)."""
+    return bool(case["scene"].get("bed_relax", False))
 
 
 def _as_deposited(case):
@@ -233,25 +233,11 @@ def _relaxed(case, grains):
     may be another, scene.bed_contact_time_s), its packing consolidated. Unrelaxed, a
     bed of 2.5x softer grains sank 6 um more at the release than the 2e-4 s bed's, in
     0.03 s (scour-paper-medium beyond 1 D); and the bed change counts that as erosion."""
-    T, _, _ = _bed(case)
-    d50 = float(case["grains"]["diameter_m"])
-    gravity = tuple(float(v) for v in case["run"]["gravity_m_s2"])
-    sub = _submerged_factor(case)
-    gmag = math.sqrt(sum(v * v for v in gravity))
     wall0 = time.time()
-    with _preparation_scene():
-        mat = _grain_material(case["grains"])
-        _walls(case, mat, outlet=True)
-        _pile_facets(case, mat, T + 2 * d50)
-        ids = [O.bodies.append(sphere((x, y, z), r, material=mat)) for x, y, z, r in grains]
-        O.engines = _engines(tuple(sub * v for v in gravity))
-        O.dt = critical_step(case)
-        # at least RELAX_CONTACT_TIMES contact times: the overlaps settle within a few
-        # contact times a layer
-        st = _settle(ids, RELAX_CONTACT_TIMES * float(case["grains"]["contact_time_s"]),
-                     0.5, math.sqrt(sub * gmag * d50), "relaxing the bed to the grains' "
-                     "contact time")
-        out = [(*O.bodies[b].state.pos, O.bodies[b].shape.radius) for b in ids]
+    out, st = _settled_in_channel(
+        case, grains, range(len(grains)), (),
+        RELAX_CONTACT_TIMES * float(case["grains"]["contact_time_s"]), 0.5,
+        "relaxing the bed to the grains' contact time")
     sank = sorted(g[2] - o[2] for g, o in zip(grains, out))
     st.update(contact_time_s=float(case["grains"]["contact_time_s"]),
               deposited_contact_time_s=_deposit_contact_time_s(case),
@@ -682,6 +668,35 @@ def settle_cut_faces(case, grains, band_d50, pile, t_min_d50_falls=2.0):
     moving = [k for k, gap in enumerate(gaps) if gap < band]
     fixed = [k for k, gap in enumerate(gaps) if band <= gap < shell]
     wall0 = time.time()
+    t_d50 = _fall_time_d50(case)
+    out, st = _settled_in_channel(case, grains, moving, fixed, t_min_d50_falls * t_d50,
+                                  0.5 + 20 * t_d50, "settling the tiled bed's cut faces")
+    moved = [math.dist(out[k][:3], grains[k][:3]) for k in moving]
+    moved.sort()
+    st.update(band_d50=band_d50, shell_d50=CUT_SHELL_D50, moving=len(moving), fixed=len(fixed),
+              moved_median_m=moved[len(moved) // 2] if moved else 0.0,
+              moved_max_m=moved[-1] if moved else 0.0, wall_s=time.time() - wall0)
+    log(f"cut faces: {len(moving)} grains within {band_d50:g} d50 settled ({len(fixed)} "
+        f"fixed behind them) in {st['wall_s']:.1f} s, moved median "
+        f"{st['moved_median_m'] / d50:.3f} d50, max {st['moved_max_m'] / d50:.2f} d50")
+    return out, st
+
+
+def _fall_time_d50(case):
+    """The time a grain takes to fall one d50 under the submerged weight, damped as in
+    a deposition."""
+    d50 = float(case["grains"]["diameter_m"])
+    gmag = math.sqrt(sum(float(v) ** 2 for v in case["run"]["gravity_m_s2"]))
+    return math.sqrt(2 * d50 / ((1 - DAMPING) * _submerged_factor(case) * gmag))
+
+
+def _settled_in_channel(case, grains, moving, fixed, t_min, t_max, what):
+    """(grains, settle stats): the grains[k] for k in moving settled under the submerged
+    weight between the channel's walls, bed ends and pile (the deposition's engines and
+    step), for t_min at least and t_max at most (_settle); those in fixed are held, the
+    rest are left out of the scene (and returned as they were)."""
+    T, _, _ = _bed(case)
+    d50 = float(case["grains"]["diameter_m"])
     gravity = tuple(float(v) for v in case["run"]["gravity_m_s2"])
     sub = _submerged_factor(case)
     gmag = math.sqrt(sum(v * v for v in gravity))
@@ -691,30 +706,18 @@ def settle_cut_faces(case, grains, band_d50, pile, t_min_d50_falls=2.0):
         mat = _grain_material(case["grains"])
         _walls(case, mat, outlet=True)
         _pile_facets(case, mat, max(T, z_top) + 2 * d50)
-        ids = []
-        for k in moving:
-            ids.append(O.bodies.append(sphere(grains[k][:3], grains[k][3], material=mat)))
+        ids = [O.bodies.append(sphere(grains[k][:3], grains[k][3], material=mat))
+               for k in moving]
         for k in fixed:
             b = sphere(grains[k][:3], grains[k][3], material=mat)
             b.dynamic = False
             O.bodies.append(b)
         O.engines = _engines(tuple(sub * v for v in gravity))
         O.dt = critical_step(case)
-        t_d50 = math.sqrt(2 * d50 / ((1 - DAMPING) * sub * gmag))
-        st = _settle(ids, t_min_d50_falls * t_d50, 0.5 + 20 * t_d50,
-                     math.sqrt(sub * gmag * d50), "settling the tiled bed's cut faces")
-        moved = []
+        st = _settle(ids, t_min, t_max, math.sqrt(sub * gmag * d50), what)
         for k, b in zip(moving, ids):
             p = O.bodies[b].state.pos
-            moved.append(math.dist(p, grains[k][:3]))
             out[k] = (p[0], p[1], p[2], grains[k][3])
-    moved.sort()
-    st.update(band_d50=band_d50, shell_d50=CUT_SHELL_D50, moving=len(moving), fixed=len(fixed),
-              moved_median_m=moved[len(moved) // 2] if moved else 0.0,
-              moved_max_m=moved[-1] if moved else 0.0, wall_s=time.time() - wall0)
-    log(f"cut faces: {len(moving)} grains within {band_d50:g} d50 settled ({len(fixed)} "
-        f"fixed behind them) in {st['wall_s']:.1f} s, moved median "
-        f"{st['moved_median_m'] / d50:.3f} d50, max {st['moved_max_m'] / d50:.2f} d50")
     return out, st
 
 

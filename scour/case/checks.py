@@ -115,10 +115,10 @@ def check_bed(case) -> None:
     """The deposited bed of a sand_bed or periodic_bed scene (YADE's sand_bed.py asks
     here, so both sides refuse the same beds)."""
     s = case.scene
-    if s.bed_relax and s.kind != "sand_bed":
-        raise CaseError(f"scene.bed_relax = true relaxes a deposited channel bed; scene.kind "
-                        f"= {s.kind!r} deposits and relaxes its bed its own way: set false, "
-                        f"or scene.kind = 'sand_bed'")
+    if s.bed_relax and s.kind == "periodic_bed":
+        raise CaseError("scene.bed_relax = true relaxes a deposited channel bed; scene.kind = "
+                        "'periodic_bed' deposits and relaxes its bed its own way: set false, "
+                        "or scene.kind = 'sand_bed'")
     if s.bed_contact_time_s not in (0.0, case.grains.contact_time_s) and not s.bed_relax:
         raise CaseError(f"scene.bed_contact_time_s = {s.bed_contact_time_s:g} s deposits the "
                         f"bed with other contacts than grains.contact_time_s = "
