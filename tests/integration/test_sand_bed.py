@@ -487,6 +487,31 @@ def test_a_relaxed_bed_has_a_key_of_its_own_and_shares_its_deposition():
     assert sand_bed.bed_key(same) == key
 
 
+def test_a_relaxed_bed_starts_from_the_cached_deposition_and_sinks_into_softer_contacts(
+        bed, tmp_path):
+    """scene.bed_relax with 2.5x softer grains than the bed was deposited with: the
+    deposition is found in the cache (not deposited again), the same grains are
+    settled again and sink by the softer overlaps, and the relaxed bed is cached."""
+    relaxed = copy.deepcopy(CASE)
+    relaxed["scene"].update(kind="sand_bed", bed_relax=True,
+                            bed_contact_time_s=CASE["grains"]["contact_time_s"])
+    relaxed["grains"]["contact_time_s"] = 2.5 * CASE["grains"]["contact_time_s"]
+    first = _yade(tmp_path, relaxed, bed["cache"])
+    assert first["info"]["cache"] == "miss" and first["deposit_calls"] == 0
+    assert first["info"]["key"] == sand_bed.bed_key(relaxed) != sand_bed.bed_key(CASE)
+    after = sand_bed._read_csv(first["info"]["path"])
+    assert [g[3] for g in after] == [g[3] for g in bed["grains"]]
+    sank = sorted(a[2] - b[2] for a, b in zip(bed["grains"], after))
+    # these grains are soft (g t_c^2 / d50 = 0.04 at 2.5 ms): overlaps of a few % of d50
+    # a contact, summed down the bed's 4 layers; a quarter grain would be a collapse
+    assert 0 < sank[len(sank) // 2] < 0.25 * CASE["grains"]["diameter_m"]
+    stats = json.loads(Path(first["info"]["path"][:-4] + ".json").read_text())["stats"]
+    assert stats["deposited_bed_key"] == sand_bed.bed_key(CASE)
+    assert stats["relax"]["time_s"] >= sand_bed.RELAX_CONTACT_TIMES * relaxed["grains"][
+        "contact_time_s"]
+    assert _yade(tmp_path, relaxed, bed["cache"])["info"]["cache"] == "hit"
+
+
 def test_a_bed_thinner_than_three_grains_is_refused(tmp_path):
     c = copy.deepcopy(CASE)
     c["scene"]["bed_thickness_m"] = 2 * c["grains"]["diameter_m"]
