@@ -11,6 +11,7 @@ Snapshots: yade/grains/<t>.csv (id, x_m, y_m, z_m, r_m), written atomically so
 a kill leaves no half-written file; t is the coupled time (0 = the initial bed).
 """
 import os
+import shutil
 
 from yadeimport import O, Sphere
 
@@ -79,6 +80,24 @@ def write_snapshot(folder, t):
             continue
         p = b.state.pos
         rows.append(f"{b.id},{p[0]!r},{p[1]!r},{p[2]!r},{b.shape.radius!r}")
-    name = f"{round(t, 6):g}.csv"
+    name = _snapshot_name(t)
     write_text(os.path.join(folder, name), "\n".join(rows) + "\n")
     return name
+
+
+def link_snapshot(folder, name, t):
+    """folder/<t>.csv as the same file as folder/<name> (a hard link, else a copy),
+    for a scene where nothing has moved since; returns the new file's name."""
+    new = _snapshot_name(t)
+    src, dst = os.path.join(folder, name), os.path.join(folder, new)
+    tmp = dst + ".tmp"
+    try:
+        os.link(src, tmp)
+    except OSError:             # a file system without hard links
+        shutil.copyfile(src, tmp)
+    os.replace(tmp, dst)
+    return new
+
+
+def _snapshot_name(t):
+    return f"{round(t, 6):g}.csv"

@@ -142,6 +142,8 @@ class CoupledRun:
         self.idle = None           # idle_sleep.YadeIdleSleep
         self.blowup = None         # blowup.BlowupGuard
         self.held = []             # grains held by the spin-up
+        self.hold_still = False    # ... in a scene where nothing moves (hold_steps)
+        self.hold_snapshot = None  # the first snapshot written in that hold
         self.release_iter = None
         self.sleep_iter = None     # a pending scene.sleep_delay_s
         self.resumed = resumed     # the checkpoint's counters (resume_checkpoint)
@@ -441,8 +443,17 @@ def snapshot(run):
     """The bed's grains and the grain balance, now."""
     import bed_accounting
     t = run.t_exchange()
+    folder = os.path.join(run.out, "grains")
+    if run.held and run.hold_still and run.hold_snapshot is not None:
+        # nothing has moved since the hold's first snapshot: the same grains, linked
+        # (on the paper bed a write and its bed export took 10 s, 11 in the spin-up);
+        # the bed export of every snapshot is made at the run's end
+        name = bed_accounting.link_snapshot(folder, run.hold_snapshot, t)
+        log(f"snapshot t = {t:.5g} s -> yade/grains/{name}: the held bed of "
+            f"{run.hold_snapshot}")
+        return
     if run.bed is None:          # a script's scene without outlet bookkeeping
-        name = bed_accounting.write_snapshot(os.path.join(run.out, "grains"), t)
+        name = bed_accounting.write_snapshot(folder, t)
         log(f"snapshot t = {t:.5g} s -> yade/grains/{name}")
     else:
         name = run.bed.snapshot(t)
@@ -451,6 +462,8 @@ def snapshot(run):
             f"removed {c['grains_removed']}, lost {c['grains_lost']} (initial "
             f"{c['grains_initial']}, {'balanced' if c['balanced'] else 'NOT BALANCED'})")
         write_json(os.path.join(run.out, "grain_balance.json"), c)
+    if run.held and run.hold_still:
+        run.hold_snapshot = name
     try:   # the bed surface of this snapshot, for users watching the run
         from postproc import bed as bed_mod
         bed_mod.export_bed(os.path.dirname(run.out), formats="csv", times="last",
@@ -488,15 +501,62 @@ def hold_contacts(dead):
             e.dead = dead
 
 
+# Between two exchanges of a held bed, a DEM step has nothing to do: no contact
+# (hold_contacts), no force that moves a grain (every grain is held), no velocity to
+# carry one. FoamCoupling still adds the held forces to every coupled grain and the
+# integrator still walks every body on each of those steps: on the paper bed that was
+# 0.11 s a step, 434 of the spin-up's 630 s. So while nothing can move, both run on
+# exchange iterations only (the exchange and the integrator's force sync stay there).
+HOLD_ENGINES = ("foam", "newton")
+
+
+def _nothing_moves():
+    """Every body is held or static, at rest: a DEM step cannot move any of them."""
+    for b in O.bodies:
+        if b is None:
+            continue
+        s = b.state
+        if b.dynamic or s.vel.squaredNorm() > 0 or s.angVel.squaredNorm() > 0:
+            return False
+    return True
+
+
+def hold_steps(run):
+    """While the spin-up holds a scene where nothing moves, FoamCoupling and the
+    integrator skip the DEM steps between exchanges (HOLD_ENGINES); release() ends it."""
+    run.hold_still = _nothing_moves()
+    if not run.hold_still:
+        log("spin-up: a body of the scene moves while the grains are held, so every DEM "
+            "step of the hold is integrated")
+        return
+    engines = [e for e in O.engines if e.label in HOLD_ENGINES]
+
+    def step():
+        exchange = O.iter % max(1, run.fc.dataExchangeInterval) == 0
+        for e in engines:
+            e.dead = not (exchange or not run.held)
+    O.engines = [runner(step, "hold_steps", iterPeriod=1)] + O.engines
+
+
+def end_hold_steps():
+    for e in O.engines:
+        if e.label in HOLD_ENGINES:
+            e.dead = False
+        elif e.label == "hold_steps":
+            e.dead = True
+
+
 def spin_up(run, ids):
     """scene.spinup_time_s: hold the grains while the current develops over the bed;
     release them on an exchange iteration. A resumed run holds them again if the
-    checkpoint was written before (or on) the release's iteration."""
+    checkpoint was written before (or on) the release's iteration. A held grain is
+    at rest: a velocity left from before would carry it through the hold."""
     r = run.resumed
     if r is not None:
         if r.get("held") and r["release_iter"] >= O.iter:
             run.held, run.release_iter = r["held"], r["release_iter"]
             hold_contacts(True)
+            hold_steps(run)
             O.engines = O.engines + [runner(lambda: release(run), "release",
                                             firstIterRun=r["release_iter"], iterPeriod=10 ** 9)]
         return
@@ -505,9 +565,13 @@ def spin_up(run, ids):
         return
     held = [b for b in ids if O.bodies[b].dynamic]
     for b in held:
-        O.bodies[b].dynamic = False
+        body = O.bodies[b]
+        body.dynamic = False
+        body.state.vel = (0, 0, 0)
+        body.state.angVel = (0, 0, 0)
     run.held = held
     hold_contacts(True)
+    hold_steps(run)
     at = O.iter + run.N * int(math.ceil(spin / run.dt_fluid))
     run.release_iter = at
     O.engines = O.engines + [runner(lambda: release(run), "release", firstIterRun=at,
@@ -518,6 +582,7 @@ def spin_up(run, ids):
 def release(run):
     """End of the spin-up: the grains move from here on."""
     hold_contacts(False)
+    end_hold_steps()
     if run.freezer is not None:
         run.freezer.paused = False
     held, run.held = run.held, []

@@ -67,7 +67,9 @@ EMPTY_EDGES = 2
 def _sphere_below(u, r):
     """Volume of a sphere of radius r below the height u above its centre."""
     u = np.clip(u, -r, r)
-    return np.pi * (r * r * (u + r) - (u ** 3 + r ** 3) / 3.0)
+    # products, not ** 3: numpy's power is 4x slower, and this ran for 4.5 of the
+    # 7.3 s of one bed export on the paper bed
+    return np.pi * (r * r * (u + r) - (u * u * u + r * r * r) / 3.0)
 
 
 def _footprints(x, y, r, grid: Grid) -> tuple:
