@@ -86,6 +86,7 @@ def log(msg):
 
 # ---------------------------------------------------------------- PyRunner hooks
 _HOOKS = {}
+_RUNS = []        # the CoupledRun of this process (abort_mpi's look at its checkpoint)
 
 
 def runner(fn, label, **pyrunner_args):
@@ -144,15 +145,18 @@ class CoupledRun:
         self.held = []             # grains held by the spin-up
         self.hold_still = False    # ... in a scene where nothing moves (hold_steps)
         self.hold_snapshot = None  # the first snapshot written in that hold
+        self.hold_positions = None  # every body's position when that hold began
         self.release_iter = None
         self.sleep_iter = None     # a pending scene.sleep_delay_s
         self.resumed = resumed     # the checkpoint's counters (resume_checkpoint)
         self.checkpoint_every = 0
+        self.saver = None          # checkpoint_saver.BackgroundSaver
         self.traj, self.probes = None, []
         self.transport = None      # bedload_rate.TransportRecorder (a periodic bed)
         self.t_loop, self.at_release = None, None
         self.scour_now, self.scour_at, self.scour_cost_s = None, -1e9, 0.0
         self.start_clock()
+        _RUNS.append(self)
 
     def start_clock(self):
         """Coupling starts now (or where the resumed checkpoint says it did)."""
@@ -525,7 +529,9 @@ def hold_steps(run):
     """While the spin-up holds a scene where nothing moves, FoamCoupling and the
     integrator skip the DEM steps between exchanges (HOLD_ENGINES); release() ends it."""
     run.hold_still = _nothing_moves()
-    if not run.hold_still:
+    if run.hold_still:
+        run.hold_positions = _positions()
+    else:
         log("spin-up: a body of the scene moves while the grains are held, so every DEM "
             "step of the hold is integrated")
         return
@@ -538,7 +544,22 @@ def hold_steps(run):
     O.engines = [runner(step, "hold_steps", iterPeriod=1)] + O.engines
 
 
-def end_hold_steps():
+def _positions():
+    """(id, x, y, z) of every body, one row each."""
+    import numpy as np
+    return np.array([(b.id, *b.state.pos) for b in O.bodies if b is not None], float)
+
+
+def end_hold_steps(run):
+    """The engines back on every step; a body that moved in the hold is said (the
+    hold's snapshots were linked as if none could)."""
+    if run.hold_positions is not None:
+        before, now = run.hold_positions, _positions()
+        same = before.shape == now.shape and bool((before == now).all())
+        if not same:
+            log("WARNING spin-up: bodies moved (or came or went) during the hold; its "
+                "snapshots were linked to the first as if none could")
+        run.hold_positions = None
     for e in O.engines:
         if e.label in HOLD_ENGINES:
             e.dead = False
@@ -582,7 +603,7 @@ def spin_up(run, ids):
 def release(run):
     """End of the spin-up: the grains move from here on."""
     hold_contacts(False)
-    end_hold_steps()
+    end_hold_steps(run)
     if run.freezer is not None:
         run.freezer.paused = False
     held, run.held = run.held, []
@@ -640,11 +661,13 @@ def start_freezing(run):
     # no grain wakes while the spin-up holds the bed (its contacts are off)
     fr.paused = bool(run.held)
     # The integrator stays on while the spin-up holds the bed, although nothing
-    # moves: switched off (to save its pass over every body), the bed changed at the
-    # release (measured on scour-paper-tiny: the bed change within the sleep radius
-    # doubled, 0.12 -> 0.24 mm rms, the deposition 0.30 -> 0.60 mm; on the paper bed
-    # a 0.5 mm heave after the release). Likely cause, not proven: the forces
-    # FoamCoupling adds every step are only synced by the integrator
+    # moves: switched off for the whole hold (to save its pass over every body), the
+    # bed changed at the release (measured on scour-paper-tiny: the bed change within
+    # the sleep radius doubled, 0.12 -> 0.24 mm rms, the deposition 0.30 -> 0.60 mm;
+    # on the paper bed a 0.5 mm heave after the release). Likely cause, not proven:
+    # the forces FoamCoupling adds are only synced by the integrator. hold_steps
+    # skips both on the same steps, between exchanges: grains and fluid fields
+    # bit-identical to integrating every step (scour-paper-tiny, 2026-12-22)
     every = run.N * freezing_mod.WAKE_EVERY_EXCHANGES
     if fr.wake_force > 0:
         # the sleepers' contact forces just ahead of the fluid's, on the same
@@ -677,6 +700,9 @@ def checkpointer(run):
     """With run.checkpoints: a checkpoint at every fluid write, as the first engine
     (see checkpoint). Call after the other engines are in place and the clock set."""
     run.checkpoint_every = run.write_every() if run.case["run"]["checkpoints"] else 0
+    if run.checkpoint_every and run.case["run"].get("checkpoint_in_background", False):
+        import checkpoint_saver
+        run.saver = checkpoint_saver.BackgroundSaver(log)
     if run.checkpoint_every:
         O.engines = [runner(lambda: checkpoint(run), "checkpoint",
                             iterPeriod=run.checkpoint_every, initRun=False)] + O.engines
@@ -709,7 +735,8 @@ def checkpoint(run):
     scene and the run's counters (atomically), so a resume continues from here.
     First, so the contacts are saved before this iteration's contact law updates
     their history (a later save would apply that increment twice on resume). The
-    fluid writes its fields at the same time (its write interval)."""
+    fluid writes its fields at the same time (its write interval).
+    run.checkpoint_in_background: a forked child saves them (checkpoint_saver.py)."""
     every = run.checkpoint_every
     k = O.iter - run.iter0
     if every <= 0 or k <= 0 or k % every:
@@ -718,21 +745,35 @@ def checkpoint(run):
     d = os.path.join(run.out, "checkpoints")
     os.makedirs(d, exist_ok=True)
     name = f"{round(t, 6):g}"
+    b = run.bed
+    counters = {
+        "t_s": t, "iter": O.iter, "iter0": run.iter0,
+        "t_coupling": run.t_coupling,
+        "ids": list(run.fc.getIdList()), "held": run.held,
+        "release_iter": run.release_iter, "sleep_iter": run.sleep_iter,
+        "initial": b.initial if b else None,
+        "removed": b.removed if b else 0, "lost": b.lost if b else 0,
+        "lost_ids": b.lost_ids if b else [],
+        "asleep": sorted(run.freezer.asleep) if run.freezer else []}
+    scene_path = os.path.join(d, name + checkpoint_files.SCENE_EXT)
+    what = f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}{checkpoint_files.SCENE_EXT}"
+    if run.saver is not None:
+        run.saver.save(lambda: write_checkpoint(d, name, counters), what, scene_path)
+        log(f"{what}: saving in the background")
+    else:
+        write_checkpoint(d, name, counters)
+        log(what)
+
+
+def write_checkpoint(d, name, counters):
+    """d/<name>.yade (the scene in O now), then d/<name>.json (counters); the two
+    newest checkpoints are kept."""
     tmp = os.path.join(d, f".{name}.tmp{checkpoint_files.SCENE_EXT}")
     scene_path = os.path.join(d, name + checkpoint_files.SCENE_EXT)
     save_scene(tmp)
     os.replace(tmp, scene_path)
-    b = run.bed
     try:
-        write_json(os.path.join(d, f"{name}.json"), {
-            "t_s": t, "iter": O.iter, "iter0": run.iter0,
-            "t_coupling": run.t_coupling,
-            "ids": list(run.fc.getIdList()), "held": run.held,
-            "release_iter": run.release_iter, "sleep_iter": run.sleep_iter,
-            "initial": b.initial if b else None,
-            "removed": b.removed if b else 0, "lost": b.lost if b else 0,
-            "lost_ids": b.lost_ids if b else [],
-            "asleep": sorted(run.freezer.asleep) if run.freezer else []})
+        write_json(os.path.join(d, f"{name}.json"), counters)
     except BaseException:
         # a scene without its counters is no checkpoint (the resume needs both): it
         # goes, so its space is free and the newest checkpoint whole is the last one
@@ -744,7 +785,13 @@ def checkpoint(run):
     for f in olds:
         for ext in (".json",) + checkpoint_files.READ_EXTS:
             remove_quietly(os.path.join(d, f[:-5] + ext))
-    log(f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}{checkpoint_files.SCENE_EXT}")
+
+
+@stops_on_full_disk
+def wait_for_checkpoint(run):
+    """The background checkpoint under way, finished (at the run's end)."""
+    if run.saver is not None:
+        run.saver.wait()
 
 
 def resume_checkpoint(out_dir=None):
@@ -800,6 +847,7 @@ def finish(run):
     """After run_to_end: yade/timing.json, the last progress line and, with bed
     accounts, the last grains past the outlet swept before the final snapshot."""
     import yade_timing
+    wait_for_checkpoint(run)
     yade_timing.write(os.path.join(run.out, "timing.json"), time.perf_counter() - run.t_loop,
                       time.time() - run.T0, at_release=run.at_release,
                       slept_s=run.idle.slept_s if run.idle is not None else 0.0)
@@ -819,7 +867,9 @@ def finish(run):
 
 def end_mpi(run):
     """End the fluid: killMPI() broadcasts 10 (coupling.terminate_signal 'ten'), else
-    a negative count; then MPI_Finalize."""
+    a negative count; then MPI_Finalize. A checkpoint still being saved is waited
+    for first (the saver dies with this process)."""
+    wait_for_checkpoint(run)
     if run.case["coupling"]["terminate_signal"] == "ten":
         run.fc.killMPI()
     else:
@@ -830,12 +880,24 @@ def end_mpi(run):
     log("finalised")
 
 
+def _let_the_checkpoint_finish():
+    """A failed run keeps the checkpoint a background save is writing: it is waited
+    for (MPI's abort may take the child with it)."""
+    run = _RUNS[-1] if _RUNS else None
+    if run is not None and run.saver is not None:
+        try:
+            run.saver.wait()
+        except Exception as e:
+            log(f"WARNING the last checkpoint did not get saved: {e}")
+
+
 def abort_mpi(e, out_dir=None):
     """The YADE side failed with e: the traceback, a full disk in its own line, and the
     MPI job aborted, so the fluid does not wait for an exchange that never comes."""
     import traceback
     from mpi4py import MPI
     traceback.print_exc()
+    _let_the_checkpoint_finish()
     if disk_full.is_enospc(e):
         say_disk_full(out_dir or default_out_dir(), e)
     log("ERROR: the YADE side failed; aborting the MPI job so the fluid does not wait")

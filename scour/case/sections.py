@@ -503,6 +503,10 @@ class Run(Section):
     gravity_m_s2: list = si("m/s^2", [0.0, 0.0, -9.81], doc="gravity (YADE applies the weight)")
     checkpoints: bool = si("", True, doc="sand_bed: save the DEM state at every fluid write "
                                           "time, for `scour run --resume`")
+    checkpoint_in_background: bool = si(
+        "", True, doc="a forked copy of the YADE process saves each checkpoint while the "
+                      "run goes on (copy-on-write); false: the run waits for the save. "
+                      "Set false where fork is unsafe beside MPI (InfiniBand across nodes)")
     max_grains: int = si("1", 2000000, lo=1, hi=10 ** 9,
                          doc="refuse a sand bed needing more grains (a guard against an "
                              "unintended full-scale run)")

@@ -142,3 +142,29 @@ def test_no_grain_sleeps_in_the_wake_band(built, tmp_path):
     assert wake.sum() > 50 and ahead.sum() > 20
     assert np.mean(move[wake] > 0.0) > 0.5, np.mean(move[wake] > 0.0)
     assert np.mean(move[ahead] == 0.0) > 0.3, np.mean(move[ahead] == 0.0)
+
+
+def test_the_held_bed_costs_an_exchange_not_a_dem_step(tiny_run):
+    """While the spin-up holds a bed where nothing moves, FoamCoupling and the integrator
+    run on the exchange iterations only, and the hold's snapshots are the first one's
+    file (and no body moved in the hold, which the release checks)."""
+    c = _case(tiny_run)
+    assert "moved during the hold" not in (tiny_run / "log.yade").read_text()
+    timing = json.loads((tiny_run / "yade" / "timing.json").read_text())
+    at = timing["at_release"]
+    counts = {e["label"]: e["count"] for e in at["engines"]}
+    n = c["coupling"]["dem_steps_per_exchange"]
+    assert at["iter"] == n * at["exchange"] and n > 1
+    # iterations 0 .. release (the release's own is an exchange): one in n integrated
+    assert counts["foam"] == counts["newton"] == at["exchange"] + 1, counts
+    assert counts["reset"] == at["iter"] + 1, counts
+    grains = tiny_run / "yade" / "grains"
+    spin = c["scene"]["spinup_time_s"]
+    held = [p for p in grains.glob("*.csv") if 0 < float(p.stem) <= spin + 1e-12]
+    assert held, sorted(p.name for p in grains.glob("*.csv"))
+    first = (grains / "0.csv").stat()
+    assert all(p.stat().st_ino == first.st_ino for p in held)
+    # after the release every step is integrated again
+    total = {e["label"]: e["count"] for e in timing["engines"]}
+    after = timing["iterations"] - at["iter"] - 1
+    assert total["newton"] - counts["newton"] == total["foam"] - counts["foam"] == after > 0
