@@ -12,8 +12,12 @@ The rules the child keeps:
   YADE, Python or OpenMPI runs twice;
 - it writes as the blocking path does (a temporary file, then renames), so a kill
   at any moment leaves the checkpoints before it whole;
-- it dies with YADE (PR_SET_PDEATHSIG), so a killed run leaves no writer behind,
-  only the temporary file of the save it cut short;
+- it publishes (renames the scene, writes the counters, prunes the old ones) only
+  if YADE is still its parent when the scene is written: a child of a killed run
+  removes its temporary file and goes, so it never writes into a checkpoint folder a
+  resume is reading. (Not PR_SET_PDEATHSIG as the ranks use: that signal follows
+  the forking thread, YADE's loop thread, and a save still under way when O.run
+  returned was killed with it: measured on scour-paper-tiny);
 - one save at a time: the parent waits for the last child before forking the next,
   and at the run's end (wait()).
 Where fork is unsafe beside MPI (InfiniBand verbs across nodes: the HCA may write into
@@ -23,9 +27,9 @@ import os
 import sys
 import time
 
-from scour.core import disk_full, lifeline
+from scour.core import disk_full
 
-EXIT_OK, EXIT_FAILED, EXIT_DISK_FULL = 0, 1, 3
+EXIT_OK, EXIT_FAILED, EXIT_DISK_FULL, EXIT_ORPHANED = 0, 1, 3, 4
 
 
 def _private_dirty_mb():
@@ -60,7 +64,8 @@ def _off_the_parents_cores():
 
 
 class BackgroundSaver:
-    """save(write, what, path) runs write() in a forked child; wait() reaps it."""
+    """save(prepare, publish, discard, what, path): prepare() then publish() in a
+    forked child; wait() reaps it."""
 
     def __init__(self, log):
         self.log = log
@@ -68,9 +73,11 @@ class BackgroundSaver:
         self.what = self.path = None
         self.waited_s = 0.0        # parent time spent waiting for a child, in all
 
-    def save(self, write, what, path):
-        """Run write() (which writes `path`, logs nothing) in a child; returns at once.
-        A save still under way is waited for first."""
+    def save(self, prepare, publish, discard, what, path):
+        """In a child: prepare() (the slow part, into a temporary file), then, if YADE
+        is still there, publish() (what a resume sees: renames, counters, pruning),
+        else discard(). Returns at once; a save still under way is waited for first.
+        None of them logs; the child says how the save went."""
         self.wait()
         sys.stdout.flush()
         sys.stderr.flush()
@@ -80,21 +87,27 @@ class BackgroundSaver:
             code = EXIT_FAILED
             t0 = time.perf_counter()
             try:
-                # it dies with YADE, as the ranks do (scour/core/lifeline.py): an
-                # orphan would write and prune checkpoints while a resume reads them
-                lifeline.die_with_parent()
-                if os.getppid() != parent:
-                    raise RuntimeError("YADE ended before the save began")
                 cpus = _off_the_parents_cores()
-                write()
-                code = EXIT_OK
-                mb = _private_dirty_mb()
-                self.log(f"{what} saved in the background in {time.perf_counter() - t0:.1f} s"
-                         + (f" ({mb:.0f} MB copied on write)" if mb is not None else "")
-                         + (f" on CPU {','.join(map(str, sorted(cpus)))}" if cpus else ""))
+                prepare()
+                if os.getppid() != parent:
+                    # YADE was killed while this was saved: a resume may be reading
+                    # the checkpoints now, so nothing is renamed or pruned
+                    discard()
+                    code = EXIT_ORPHANED
+                else:
+                    publish()
+                    code = EXIT_OK
+                    mb = _private_dirty_mb()
+                    self.log(f"{what} saved in the background in "
+                             f"{time.perf_counter() - t0:.1f} s"
+                             + (f" ({mb:.0f} MB copied on write)" if mb is not None else "")
+                             + (f" on CPU {','.join(map(str, sorted(cpus)))}" if cpus else ""))
             except BaseException as e:     # noqa: B036  (the child must reach _exit)
                 code = EXIT_DISK_FULL if disk_full.is_enospc(e) else EXIT_FAILED
-                self.log(f"WARNING {what} failed in the background: {e}")
+                try:
+                    discard()
+                finally:
+                    self.log(f"WARNING {what} failed in the background: {e}")
             finally:
                 try:
                     sys.stdout.flush()

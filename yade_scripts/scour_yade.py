@@ -755,22 +755,24 @@ def checkpoint(run):
         "removed": b.removed if b else 0, "lost": b.lost if b else 0,
         "lost_ids": b.lost_ids if b else [],
         "asleep": sorted(run.freezer.asleep) if run.freezer else []}
+    tmp = os.path.join(d, f".{name}.tmp{checkpoint_files.SCENE_EXT}")
     scene_path = os.path.join(d, name + checkpoint_files.SCENE_EXT)
     what = f"checkpoint t = {t:.5g} s -> yade/checkpoints/{name}{checkpoint_files.SCENE_EXT}"
     if run.saver is not None:
-        run.saver.save(lambda: write_checkpoint(d, name, counters), what, scene_path)
+        run.saver.save(lambda: save_scene(tmp),
+                       lambda: publish_checkpoint(d, name, counters, tmp),
+                       lambda: remove_quietly(tmp), what, scene_path)
         log(f"{what}: saving in the background")
     else:
-        write_checkpoint(d, name, counters)
+        save_scene(tmp)
+        publish_checkpoint(d, name, counters, tmp)
         log(what)
 
 
-def write_checkpoint(d, name, counters):
-    """d/<name>.yade (the scene in O now), then d/<name>.json (counters); the two
-    newest checkpoints are kept."""
-    tmp = os.path.join(d, f".{name}.tmp{checkpoint_files.SCENE_EXT}")
+def publish_checkpoint(d, name, counters, tmp):
+    """The scene saved in tmp becomes d/<name>.yade, then d/<name>.json (counters)
+    makes it a checkpoint; the two newest checkpoints are kept."""
     scene_path = os.path.join(d, name + checkpoint_files.SCENE_EXT)
-    save_scene(tmp)
     os.replace(tmp, scene_path)
     try:
         write_json(os.path.join(d, f"{name}.json"), counters)

@@ -505,8 +505,9 @@ class Run(Section):
                                           "time, for `scour run --resume`")
     checkpoint_in_background: bool = si(
         "", True, doc="a forked copy of the YADE process saves each checkpoint while the "
-                      "run goes on (copy-on-write); false: the run waits for the save. "
-                      "Set false where fork is unsafe beside MPI (InfiniBand across nodes)")
+                      "run goes on (copy-on-write: up to about half YADE's memory more "
+                      "while it saves); false: the run waits for the save. Set false "
+                      "where fork is unsafe beside MPI (InfiniBand across nodes)")
     max_grains: int = si("1", 2000000, lo=1, hi=10 ** 9,
                          doc="refuse a sand bed needing more grains (a guard against an "
                              "unintended full-scale run)")

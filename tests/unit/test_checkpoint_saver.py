@@ -15,8 +15,15 @@ sys.path.insert(0, str(ROOT))
 import checkpoint_saver  # noqa: E402
 
 
+class Saver(checkpoint_saver.BackgroundSaver):
+    """The saver with one write() as the slow part and nothing to publish."""
+
+    def save(self, write, what, path):
+        super().save(write, lambda: None, lambda: None, what, path)
+
+
 def saver(lines):
-    return checkpoint_saver.BackgroundSaver(lambda s: lines.append(s) or print(s, flush=True))
+    return Saver(lambda s: lines.append(s) or print(s, flush=True))
 
 
 def test_the_child_writes_while_the_parent_goes_on(tmp_path):
@@ -104,18 +111,21 @@ def test_a_killed_child_is_said(tmp_path):
         s.wait()
 
 
-def test_the_child_dies_with_yade(tmp_path):
-    """A killed YADE leaves no saver writing (and pruning) into the run directory."""
+def test_the_saver_of_a_killed_yade_publishes_nothing(tmp_path):
+    """YADE killed while its saver writes: the saver removes its temporary file and
+    renames or prunes nothing (a resume may be reading the checkpoints by then)."""
     import subprocess
-    late = tmp_path / "written after YADE died"
+    tmp, published = tmp_path / ".0.1.tmp.yade", tmp_path / "0.1.yade"
     script = f"""
 import os, sys, time
 sys.path[:0] = [{str(ROOT / 'yade_scripts')!r}, {str(ROOT)!r}]
 import checkpoint_saver
 s = checkpoint_saver.BackgroundSaver(print)
-s.save(lambda: (time.sleep(3), open({str(late)!r}, "w").write("x")), "checkpoint", "x")
+tmp, out = {str(tmp)!r}, {str(published)!r}
+s.save(lambda: (open(tmp, "w").write("scene"), time.sleep(1.5)),
+       lambda: os.replace(tmp, out), lambda: os.remove(tmp), "checkpoint", out)
 print(s.pid, flush=True)
-time.sleep(0.5)
+time.sleep(0.3)
 os.kill(os.getpid(), 9)
 """
     r = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
@@ -127,8 +137,16 @@ os.kill(os.getpid(), 9)
         except OSError:
             return False
     t0 = time.time()
-    while running() and time.time() - t0 < 2:
+    while running() and time.time() - t0 < 10:
         time.sleep(0.05)
     assert not running()
-    time.sleep(3)
-    assert not late.exists()
+    assert not published.exists() and not tmp.exists()
+
+
+def test_a_live_yade_gets_its_checkpoint_published(tmp_path):
+    tmp, published = tmp_path / ".0.1.tmp.yade", tmp_path / "0.1.yade"
+    s = checkpoint_saver.BackgroundSaver(print)
+    s.save(lambda: tmp.write_text("scene"), lambda: os.replace(tmp, published),
+           lambda: os.remove(tmp), "checkpoint", str(published))
+    s.wait()
+    assert published.read_text() == "scene" and not tmp.exists()
