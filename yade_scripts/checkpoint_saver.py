@@ -24,6 +24,7 @@ Where fork is unsafe beside MPI (InfiniBand verbs across nodes: the HCA may writ
 a page the fork made copy-on-write) set run.checkpoint_in_background = false.
 """
 import os
+import signal
 import sys
 import time
 
@@ -116,9 +117,11 @@ class BackgroundSaver:
                     os._exit(code)
         self.pid, self.what, self.path = pid, what, path
 
-    def wait(self):
+    def wait(self, timeout_s=None):
         """Wait for the save under way, if any. A disk that was full raises the
-        ENOSPC OSError of its file; another failure raises RuntimeError."""
+        ENOSPC OSError of its file; another failure raises RuntimeError. timeout_s:
+        a save still running then is killed and said (a failed run must not keep the
+        fluid waiting on a saver that hangs)."""
         if self.pid is None:
             return
         pid, what, path = self.pid, self.what, self.path
@@ -126,12 +129,20 @@ class BackgroundSaver:
         t0 = time.perf_counter()
         while True:
             try:
-                _, status = os.waitpid(pid, 0)
-                break
+                done, status = os.waitpid(pid, 0 if timeout_s is None else os.WNOHANG)
             except InterruptedError:
                 continue
             except ChildProcessError:      # reaped elsewhere: nothing to tell
                 return
+            if done:
+                break
+            if time.perf_counter() - t0 > timeout_s:
+                os.kill(pid, signal.SIGKILL)
+                os.waitpid(pid, 0)
+                self.waited_s += time.perf_counter() - t0
+                raise RuntimeError(f"{what}: the background save had not finished after "
+                                   f"{timeout_s:g} s and was killed")
+            time.sleep(0.05)
         self.waited_s += time.perf_counter() - t0
         code = os.waitstatus_to_exitcode(status)
         if code == EXIT_OK:

@@ -883,13 +883,18 @@ def end_mpi(run):
     log("finalised")
 
 
+# How long a failed run waits for a background save before it aborts MPI: a save of
+# the paper scene takes 11-20 s; a hung one must not keep the fluid waiting.
+ABORT_SAVE_WAIT_S = 120.0
+
+
 def _let_the_checkpoint_finish():
     """A failed run keeps the checkpoint a background save is writing: it is waited
-    for (MPI's abort may take the child with it)."""
+    for, up to ABORT_SAVE_WAIT_S (MPI's abort may take the child with it)."""
     run = _RUNS[-1] if _RUNS else None
     if run is not None and run.saver is not None:
         try:
-            run.saver.wait()
+            run.saver.wait(timeout_s=ABORT_SAVE_WAIT_S)
         except Exception as e:
             log(f"WARNING the last checkpoint did not get saved: {e}")
 

@@ -150,3 +150,12 @@ def test_a_live_yade_gets_its_checkpoint_published(tmp_path):
            lambda: os.remove(tmp), "checkpoint", str(published))
     s.wait()
     assert published.read_text() == "scene" and not tmp.exists()
+
+
+def test_a_hung_save_is_killed_after_the_timeout(tmp_path):
+    s = saver([])
+    s.save(lambda: time.sleep(60), "checkpoint t = 0.2 s", str(tmp_path / "x"))
+    pid = s.pid
+    with pytest.raises(RuntimeError, match="had not finished after 0.5 s and was killed"):
+        s.wait(timeout_s=0.5)
+    assert not os.path.exists(f"/proc/{pid}")
